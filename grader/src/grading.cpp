@@ -38,9 +38,12 @@ const char* toString(Status status) {
 SandboxPolicy sandboxPolicy(const GradeOptions& options, const std::vector<const RubricTest*>& tests) {
     SandboxPolicy policy;
     const RuntimeConfig& c = options.config;
-    policy.executable.push_back(c.binaryDir);
+    // The worker and the one module it grades: not the build folder, where the other
+    // modules are (the solution's among them, in a staff build), which a submission
+    // could otherwise dlopen() and forward its calls to.
+    policy.executable.push_back(options.workerPath);
+    policy.readable.push_back(options.module.library);
     for (const char* dir : {"/framework/shaders", "/assignments", "/meshes"}) policy.readable.push_back(c.sourceDir + dir);
-    policy.readable.push_back(options.module.dir);
     for (const std::string& dir : options.module.shaderDirs) policy.readable.push_back(dir);
     policy.readable.push_back(c.configPath);
     for (const RubricTest* t : tests) {
@@ -147,6 +150,32 @@ std::vector<TestResult> gradeTests(const std::vector<const RubricTest*>& tests, 
                                    const std::function<void(const TestResult&, size_t, size_t)>& progress) {
     std::vector<TestResult> results = runPool<TestResult>(
         tests, options.jobs, [&](const RubricTest& t) { return gradeOne(t, options); }, progress);
+    // A timeout is wall-clock time, and a test beside it (a fork bomb, a busy loop on
+    // every core) or a loaded machine can steal that time. Each test that timed out runs
+    // once more with nothing beside it, and only that run counts.
+    // The reruns are bounded (kRetryBudgetSeconds of time limits in all), so that a
+    // submission whose every test loops costs one pass, not two.
+    if (options.jobs > 1) {
+        constexpr double kRetryBudgetSeconds = 60.0;
+        double budget = kRetryBudgetSeconds;
+        for (size_t i = 0; i < tests.size(); ++i) {
+            if (results[i].status != Status::TimedOut) continue;
+            const double limit = tests[i]->timeoutSeconds * options.timeoutScale;
+            if (limit > budget) {
+                results[i].details += "note: not run again alone: the reruns' time is spent\n";
+                continue;
+            }
+            budget -= limit;
+            TestResult again = gradeOne(*tests[i], options);
+            if (again.status == Status::TimedOut) {
+                again.summary += " (also when run alone)";
+            } else {
+                again.details += "note: it timed out while other tests ran beside it, and this is its run alone\n";
+            }
+            results[i] = again;
+            if (progress) progress(results[i], 0, tests.size());
+        }
+    }
     noteFailedDependencies(tests, results);
     return results;
 }

@@ -18,15 +18,24 @@ struct GradeOptions {
     std::string backend = "auto";
     int jobs = 1;
     double timeoutScale = 1.0;   // e.g. 3 under sanitizers
+    // Each worker's address space (RLIMIT_AS): a runaway allocation fails with
+    // std::bad_alloc instead of paging the machine to a halt. Measured need: under
+    // 600 MiB for the largest scene; 0 for none (AddressSanitizer builds, which reserve
+    // terabytes of shadow memory, never set it).
+    double memoryMiB = 4096;
     std::shared_ptr<const class Sandbox> sandbox;  // the walls around every worker, or none
 };
 
-// What a worker may read: the build, the framework's and the implementations' shaders,
-// the scenes of the tests (and the meshes they load). Not grader/: the references.
+// What a worker may read: its own program and the module it grades, the framework's and
+// the implementation's shaders, the scenes of the tests (and the meshes they load). Not
+// grader/ (the references), not the build's other modules, not solutions/ (unless the
+// module graded is built from it).
 struct SandboxPolicy sandboxPolicy(const GradeOptions& options, const std::vector<const RubricTest*>& tests);
 
 // Grades the tests, `jobs` at a time; `progress` is called (from one thread at a
 // time) as each finishes. Results come back in the order of `tests`.
+// Each test that timed out runs once more alone (when jobs > 1, up to 60 s of time
+// limits in all); that run counts. Bound: the parallel pass plus at most 60 s.
 std::vector<TestResult> gradeTests(const std::vector<const RubricTest*>& tests, const GradeOptions& options,
                                    const std::function<void(const TestResult&, size_t done, size_t total)>& progress);
 

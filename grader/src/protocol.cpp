@@ -12,7 +12,7 @@ std::string encodeResponse(const nlohmann::json& header, const std::string& payl
 
 Response decodeResponse(const std::string& bytes) {
     Response r;
-    // The stop marker, if a handler wrote one: "CG-WORKER-STOPPED signal=11 batch=0 index=17 stage=evaluating\n".
+    // The stop marker, if a handler wrote one: "CG-WORKER-STOPPED signal=11 batch=0 index=17 [overflow=1] stage=evaluating\n".
     const std::string marker = kCrashMarker;
     const size_t at = bytes.rfind(marker);
     std::string body = bytes;
@@ -32,6 +32,7 @@ Response decodeResponse(const std::string& bytes) {
         const std::string index = field("index");
         r.stopIndex = index.empty() ? -1 : std::atol(index.c_str());
         r.stopStage = field("stage");
+        r.stackOverflow = field("overflow") == "1";
         body = bytes.substr(0, at);
     }
     const size_t newline = body.find('\n');
@@ -42,15 +43,25 @@ Response decodeResponse(const std::string& bytes) {
     try {
         r.header = nlohmann::json::parse(body.substr(0, newline));
     } catch (const nlohmann::json::exception&) {
+        r.tampered = true;
         r.problem = "the result is malformed (did the submission write to file descriptor 3?)";
         return r;
     }
     if (!r.header.is_object() || !r.header.contains("payload_bytes") || !r.header["payload_bytes"].is_number_unsigned()) {
+        r.tampered = true;
         r.problem = "the result is malformed (did the submission write to file descriptor 3?)";
         return r;
     }
     const size_t size = r.header["payload_bytes"].get<size_t>();
     r.payload = body.substr(newline + 1);
+    if (r.payload.size() > size) {
+        // Only the worker's own message belongs on fd 3; anything more was written by the
+        // submission, before or after it.
+        r.tampered = true;
+        r.problem = "the result carries " + std::to_string(r.payload.size() - size) +
+                    " bytes more than it declares (did the submission write to file descriptor 3?)";
+        return r;
+    }
     if (r.payload.size() != size) {
         r.problem = "the result is cut short (" + std::to_string(r.payload.size()) + " of " + std::to_string(size) +
                     " bytes)";

@@ -24,6 +24,8 @@ struct Response {
     long stopBatch = -1;          // the batch being evaluated, or -1
     long stopIndex = -1;          // the input of that batch, or -1
     std::string stopStage;        // "evaluating", "compiling shaders", "rendering", ...
+    bool stackOverflow = false;   // a SIGSEGV in the guard page under a thread's stack
+    bool tampered = false;        // more or other bytes on fd 3 than the worker writes
     std::string problem;          // why the response is unusable, if it is
 };
 

@@ -117,7 +117,10 @@ Totals totals(const std::vector<TestResult>& results) {
 std::string progressLine(const TestResult& r, size_t done, size_t total, bool colour) {
     char line[512];
     const int width = static_cast<int>(std::to_string(total).size());
-    std::snprintf(line, sizeof line, "[%*zu/%zu] %s%-5s%s %-40s %5s/%-3s %6.0f ms", width, done, total,
+    // done = 0: a test run again alone after a timeout (grading.cpp).
+    const std::string count = done == 0 ? std::string(2 * width + 1, ' ').replace(0, 5, "alone")
+                                        : std::to_string(done) + "/" + std::to_string(total);
+    std::snprintf(line, sizeof line, "[%*s] %s%-5s%s %-40s %5s/%-3s %6.0f ms", 2 * width + 1, count.c_str(),
                   colour ? colourOf(r.status) : "", label(r.status), colour ? "\033[0m" : "", r.id.c_str(),
                   points(r.score).c_str(), points(r.maxScore).c_str(), r.seconds * 1000.0);
     std::string text = line;

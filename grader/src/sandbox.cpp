@@ -162,7 +162,7 @@ Sandbox::~Sandbox() {
 std::string Sandbox::describe() const {
     std::string text;
     if (landlockAbi_ > 0) {
-        text += "Landlock (ABI " + std::to_string(landlockAbi_) + "): reads only the build, the shaders and the scenes";
+        text += "Landlock (ABI " + std::to_string(landlockAbi_) + "): reads only its program, the module graded, the shaders and the scenes";
         text += ", writes nothing";
         if (landlockAbi_ >= 4) text += ", no TCP";
         if (landlockAbi_ >= 6) text += ", signals nothing outside";

@@ -1,8 +1,9 @@
 #pragma once
 // The walls around a test's child process (on top of its resource limits, child.h):
 //
-//   - Landlock (Linux 5.13+): the worker may read only the folders it needs (the build,
-//     the shaders, the scenes; never grader/, where the references are), write nothing
+//   - Landlock (Linux 5.13+): the worker may read only what it needs (its program, the
+//     one module it grades, the shaders, the scenes; never grader/, where the references
+//     are, nor the build's other modules, such as the solution's), write nothing
 //     but /dev/null, make no TCP connections, and (Landlock ABI 6+) signal no process
 //     outside its own sandbox, such as cg-grade;
 //   - a user, PID and network namespace (where unprivileged user namespaces are

@@ -8,6 +8,20 @@
 
 namespace cg::grader {
 
+namespace {
+#if defined(__SANITIZE_ADDRESS__)
+constexpr bool kAddressSanitizer = true;
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+constexpr bool kAddressSanitizer = true;
+#else
+constexpr bool kAddressSanitizer = false;
+#endif
+#else
+constexpr bool kAddressSanitizer = false;
+#endif
+}  // namespace
+
 WorkerRun runWorker(nlohmann::json request, std::string&& payload, const RubricTest& test,
                     const GradeOptions& options) {
     ChildSpec spec;
@@ -22,6 +36,11 @@ WorkerRun runWorker(nlohmann::json request, std::string&& payload, const RubricT
     spec.timeoutSeconds = test.timeoutSeconds * options.timeoutScale;
     spec.limits.cpuSeconds = spec.timeoutSeconds * 4.0 + 5.0;  // llvmpipe renders on several threads
     spec.limits.processes = 256;  // a fork bomb stops there (the worker's threads count too)
+    spec.limits.addressSpaceMiB = kAddressSanitizer ? 0 : options.memoryMiB;
+    // One malloc arena per thread reserves 64 MiB of address space each: with llvmpipe's
+    // and the rasterizer's threads on a many-core machine that alone would exceed the
+    // limit. Two arenas cost nothing measurable here.
+    spec.environment.push_back("MALLOC_ARENA_MAX=2");
     spec.sandbox = options.sandbox.get();
     // No shader cache: the worker may write nothing, and grading must not depend on one.
     spec.environment.push_back("MESA_SHADER_CACHE_DISABLE=true");
@@ -121,6 +140,9 @@ bool explainBrokenRun(const WorkerRun& run, const RubricTest& test, const GradeO
     if (child.outcome == ChildResult::Outcome::Signaled) {
         result.status = Status::Crashed;
         result.summary = child.describe(0) + where;
+        if (response.stackOverflow) {
+            result.summary = "crashed: stack overflow (SIGSEGV)" + where + " (a recursion that never ends?)";
+        }
         if (child.signal == SIGXCPU) {
             result.status = Status::TimedOut;
             result.summary = "used more than its CPU time limit" + where + " (an endless loop?)";
@@ -134,7 +156,15 @@ bool explainBrokenRun(const WorkerRun& run, const RubricTest& test, const GradeO
         const std::string message = response.header.value("message", "?");
         const std::string at = whereInBatches(batches, response.header.value("batch", -1L),
                                               response.header.value("index", -1L));
-        if (stage == "evaluating" && !at.empty()) {
+        if (message == "std::bad_alloc") {
+            result.status = Status::Crashed;
+            result.summary = "ran out of memory" + at;
+            if (at.empty() && !stage.empty()) result.summary += " while " + stage;
+            if (options.memoryMiB > 0 && !kAddressSanitizer) {
+                result.summary += " (each test may use " + std::to_string(static_cast<long>(options.memoryMiB)) +
+                                  " MiB: an allocation whose size is computed from the inputs?)";
+            }
+        } else if (stage == "evaluating" && !at.empty()) {
             result.status = Status::Crashed;
             result.summary = "threw an exception" + at + ": " + message;
         } else if (stage == "loading the course module") {
@@ -154,6 +184,11 @@ bool explainBrokenRun(const WorkerRun& run, const RubricTest& test, const GradeO
     if (child.resultTruncated) {
         result.status = Status::Failed;
         result.summary = "sent back more data than any test needs (the submission wrote to file descriptor 3?)";
+        return true;
+    }
+    if (response.tampered) {
+        result.status = Status::Failed;
+        result.summary = response.problem;
         return true;
     }
     if (!response.complete) {

@@ -14,10 +14,12 @@
 #include "worker_glsl.h"
 
 #include <csignal>
+#include <cstdint>
 #include <cstdio>
 #include <cstring>
 #include <fcntl.h>
 #include <set>
+#include <ucontext.h>
 #include <unistd.h>
 
 namespace {
@@ -43,7 +45,25 @@ void writeNumber(char*& p, long value) {
     while (n) *p++ = digits[--n];
 }
 
-void onFatalSignal(int signal) {
+// Whether a SIGSEGV is a stack overflow: the faulting address lies just below the stack
+// pointer of the thread that faulted (the guard page under its stack).
+bool isStackOverflow(int signal, const siginfo_t* info, const void* context) {
+    if (signal != SIGSEGV || !info || !context) return false;
+    const auto* uc = static_cast<const ucontext_t*>(context);
+#if defined(__x86_64__)
+    const auto sp = static_cast<uintptr_t>(uc->uc_mcontext.gregs[REG_RSP]);
+#elif defined(__aarch64__)
+    const auto sp = static_cast<uintptr_t>(uc->uc_mcontext.sp);
+#else
+    (void)uc;
+    return false;
+#endif
+    const auto fault = reinterpret_cast<uintptr_t>(info->si_addr);
+    constexpr uintptr_t kReach = 1 << 16;  // a large frame may skip past the guard page's start
+    return fault + kReach >= sp && fault <= sp + kReach;
+}
+
+void onFatalSignal(int signal, siginfo_t* info, void* context) {
     char line[256];
     char* p = line;
     for (const char* s = cg::grader::kCrashMarker; *s; ++s) *p++ = *s;
@@ -53,6 +73,9 @@ void onFatalSignal(int signal) {
     writeNumber(p, gBatch);
     for (const char* s = " index="; *s; ++s) *p++ = *s;
     writeNumber(p, gIndex);
+    if (isStackOverflow(signal, info, context)) {
+        for (const char* s = " overflow=1"; *s; ++s) *p++ = *s;
+    }
     for (const char* s = " stage="; *s; ++s) *p++ = *s;
     for (const char* s = gStage; *s && p < line + sizeof line - 2; ++s) *p++ = (*s == ' ' ? '_' : *s);
     *p++ = '\n';
@@ -71,8 +94,8 @@ void installHandlers() {
     ss.ss_size = sizeof stack;
     sigaltstack(&ss, nullptr);
     struct sigaction action{};
-    action.sa_handler = onFatalSignal;
-    action.sa_flags = SA_ONSTACK | SA_RESETHAND;
+    action.sa_sigaction = onFatalSignal;
+    action.sa_flags = SA_ONSTACK | SA_RESETHAND | SA_SIGINFO;
     sigemptyset(&action.sa_mask);
     for (int s : {SIGSEGV, SIGBUS, SIGFPE, SIGILL, SIGABRT, SIGTERM, SIGXCPU, SIGXFSZ, SIGTRAP}) {
         sigaction(s, &action, nullptr);
@@ -268,6 +291,14 @@ int main() {
                  {"batch", static_cast<long>(gBatch)},
                  {"index", static_cast<long>(gIndex)},
                  {"message", e.what()}});
+        return 2;
+    } catch (...) {
+        // `throw 42;` and the like: not a std::exception, but no crash either.
+        respond({{"status", "error"},
+                 {"stage", gStage},
+                 {"batch", static_cast<long>(gBatch)},
+                 {"index", static_cast<long>(gIndex)},
+                 {"message", "an exception that is not a std::exception (throw of a plain value?)"}});
         return 2;
     }
 }

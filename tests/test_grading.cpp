@@ -1,6 +1,7 @@
 // cg-grade end to end, through its command line as CI runs it: the solutions score
 // full marks, the stubs zero ("not implemented"), and a submission that crashes, hangs,
 // aborts or exits loses exactly the tests of the functions that do so.
+#include "grade_support.h"
 #include "test_support.h"
 
 #include <catch2/catch.hpp>
@@ -9,37 +10,9 @@
 
 using Catch::Matchers::Contains;
 
-namespace {
-
-struct Graded {
-    int exitCode;
-    std::string output;
-    nlohmann::json results;
-    std::map<std::string, nlohmann::json> byId;
-};
-
-Graded grade(const std::string& impl, const std::string& name, const std::string& extra = "") {
-    const std::string dir = cg::test::tempDir("grade-" + name);
-    Graded g;
-    const cg::test::CommandResult r = cg::test::run(cg::test::program("cg-grade") + " --no-colour --impl " + impl +
-                                                    " --report-dir " + dir + " --results " + dir + "/copy.json " + extra);
-    g.exitCode = r.exitCode;
-    g.output = r.output;
-    const std::string text = cg::test::readText(dir + "/results.json");
-    if (!text.empty()) {
-        g.results = nlohmann::json::parse(text);
-        for (const auto& t : g.results["tests"]) g.byId[t["extra_data"]["id"].get<std::string>()] = t;
-    }
-    return g;
-}
-
-double maxScore(const nlohmann::json& results) {
-    double sum = 0;
-    for (const auto& t : results["tests"]) sum += t["max_score"].get<double>();
-    return sum;
-}
-
-}  // namespace
+using cg::test::grade;
+using cg::test::Graded;
+using cg::test::maxScore;
 
 TEST_CASE("the solutions score full marks", "[grading]") {
     const Graded g = grade("solution", "solution");

@@ -3,8 +3,9 @@
 # As root it runs apt-get; otherwise it prints the exact apt-get line and exits non-zero.
 #
 #   scripts/setup.sh            build and test dependencies
-#   scripts/setup.sh --extra    also the optional ones some tests use (chromium for the
-#                               HTML report screenshot, assimp-testmodels for the OBJ corpus)
+#   scripts/setup.sh --extra    also what some tests use (scripts/test.sh asks for it):
+#                               chromium (the HTML report's screenshot), assimp-testmodels
+#                               (the OBJ corpus), clang and libclang-rt-14-dev (libFuzzer)
 set -euo pipefail
 
 packages=(
@@ -13,7 +14,7 @@ packages=(
   python3-glad libosmesa6-dev libegl-dev libglfw3-dev libimgui-dev xvfb xauth
 )
 if [[ "${1:-}" == "--extra" ]]; then
-  packages+=(chromium assimp-testmodels)
+  packages+=(chromium assimp-testmodels clang libclang-rt-14-dev)
 fi
 
 missing=()

@@ -257,18 +257,25 @@ std::vector<unsigned char> readWholeFile(const std::string& path) {
     return bytes;
 }
 
+// What to do about a damaged file where it is a grader reference, as they mostly are.
+const std::string kReferenceHint = " (a grader reference: run `cg-grade bless`)";
+
+// Deflate's largest expansion: a 258-byte match in two 1-bit codes, 1032:1 (RFC 1951).
+constexpr double kMaxDeflateRatio = 1032.0;
+
 // stb_image does not check CRCs and, for a file cut inside IDAT, may hand back the rows
 // it could decode with garbage after them. So we walk the chunk list first (PNG
 // specification section 5.3: 4-byte big-endian length, 4-byte type, data, 4-byte CRC
 // over type and data) and insist on IHDR first and IEND last.
 void checkPngStructure(const std::string& path, const std::vector<unsigned char>& b) {
-    const std::string damaged = "; the file is incomplete or damaged, regenerate it";
+    const std::string damaged = "; the file is incomplete or damaged, regenerate it" + kReferenceHint;
     auto at = [&](size_t pos, const std::string& what) {
         fail(path, 0, "truncated or corrupt at byte " + std::to_string(pos) + ": " + what + damaged);
     };
 
     size_t pos = kPngSignature.size();
     bool first = true;
+    double compressedBytes = 0.0;  // of all IDAT chunks
     while (true) {
         if (pos == b.size()) at(pos, "the file ends before the IEND chunk (truncated)");
         if (b.size() - pos < 8) at(pos, "the file ends inside a chunk header (truncated)");
@@ -291,8 +298,27 @@ void checkPngStructure(const std::string& path, const std::vector<unsigned char>
         const std::uint32_t stored = readBigEndian32(&b[pos + 8 + length]);
         if (crc32(type, 4 + static_cast<size_t>(length)) != stored)
             at(pos, "chunk '" + typeName + "' fails its CRC check (corrupt)");
+        if (typeName == "IDAT") compressedBytes += static_cast<double>(length);
         pos += total;
-        if (typeName == "IEND") return;  // bytes after IEND are ignored, as decoders do
+        if (typeName == "IEND") break;  // bytes after IEND are ignored, as decoders do
+    }
+
+    // stb_image allocates the whole image (and a guess at the inflated data) before it
+    // inflates a byte: a 100-byte file that claims 16000 x 16000 pixels asked for 2 GB
+    // (found by tests/fuzz/fuzz_png). The pixels take at least width x height x bits /
+    // 8 bytes, and the IDAT data can hold at most 1032 times its size.
+    const size_t ihdr = kPngSignature.size() + 8;
+    if (readBigEndian32(&b[kPngSignature.size()]) < 13) at(kPngSignature.size(), "the IHDR chunk is too short");
+    const std::uint32_t width = readBigEndian32(&b[ihdr]);
+    const std::uint32_t height = readBigEndian32(&b[ihdr + 4]);
+    const int depth = b[ihdr + 8];
+    const int colourType = b[ihdr + 9];
+    const int channels = colourType == 0 ? 1 : colourType == 2 ? 3 : colourType == 3 ? 1 : colourType == 4 ? 2 : 4;
+    const double pixelBytes = static_cast<double>(width) * static_cast<double>(height) * channels * depth / 8.0;
+    if (pixelBytes > kMaxDeflateRatio * compressedBytes + 1024.0) {
+        fail(path, 0, "truncated or corrupt: the header says " + std::to_string(width) + "x" + std::to_string(height) +
+                          " pixels, more than its " + std::to_string(static_cast<long long>(compressedBytes)) +
+                          " bytes of image data (IDAT) can hold" + damaged);
     }
 }
 
@@ -308,11 +334,12 @@ Image readPng(const std::string& path) {
         const std::string format = guessFormat(bytes);
         fail(path, 0, "not a PNG file: it starts with " + hexBytes(bytes, 8) +
                           (format.empty() ? std::string() : " (" + format + ")") +
-                          " instead of the PNG signature 89 50 4E 47 0D 0A 1A 0A; save or convert it as PNG");
+                          " instead of the PNG signature 89 50 4E 47 0D 0A 1A 0A; save or convert it as PNG" +
+                          kReferenceHint);
     }
     if (bytes.size() < kPngSignature.size()) {
         fail(path, 0, "truncated or corrupt at byte " + std::to_string(bytes.size()) +
-                          ": the file ends inside the PNG signature; regenerate it");
+                          ": the file ends inside the PNG signature; regenerate it" + kReferenceHint);
     }
     checkPngStructure(path, bytes);
 

@@ -4,6 +4,7 @@
 
 #include <cerrno>
 #include <cmath>
+#include <cstdlib>
 #include <cstring>
 #include <fstream>
 #include <sstream>
@@ -36,10 +37,68 @@ size_t editDistance(const std::string& a, const std::string& b) {
     return row[b.size()];
 }
 
+// The start of `value` as compact JSON (what dump() writes), stopping once `out` holds
+// more than `limit` characters. dump() itself would write all of it, recursing once per
+// level: a value nested a million deep (a 2 MB file of '[') overflowed the stack when
+// an error message quoted it (found by tests/fuzz/fuzz_scene). Here each level adds a
+// character before it recurses, so the depth stays below `limit`.
+void preview(const nlohmann::json& value, std::string& out, size_t limit) {
+    if (out.size() > limit) return;
+    if (value.is_array() || value.is_object()) {
+        const bool object = value.is_object();
+        out += object ? '{' : '[';
+        bool first = true;
+        for (auto it = value.begin(); it != value.end(); ++it) {
+            if (out.size() > limit) return;
+            if (!first) out += ',';
+            first = false;
+            if (object) out += nlohmann::json(it.key()).dump() + ':';
+            preview(*it, out, limit);
+        }
+        out += object ? '}' : ']';
+    } else if (value.is_string() && value.get_ref<const std::string&>().size() > limit) {
+        // Cut, and any UTF-8 sequence cut with it replaced rather than thrown about.
+        out += nlohmann::json(value.get_ref<const std::string&>().substr(0, limit + 1))
+                   .dump(-1, ' ', false, nlohmann::json::error_handler_t::replace);
+    } else {
+        out += value.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace);
+    }
+}
+
 std::string formatNumber(double x) {
     std::ostringstream out;
     out << x;
     return out.str();
+}
+
+// "line:column" of the first number outside strings that overflows a double, or "1:1".
+std::string numberOutOfRange(const std::string& text) {
+    size_t line = 1, column = 1;
+    bool inString = false;
+    for (size_t i = 0; i < text.size(); ++i) {
+        const char c = text[i];
+        if (inString) {
+            if (c == '\\') ++i;
+            else if (c == '"') inString = false;
+        } else if (c == '"') {
+            inString = true;
+        } else if (c == '-' || (c >= '0' && c <= '9')) {
+            size_t end = i + 1;
+            while (end < text.size() && std::strchr("0123456789.eE+-", text[end])) ++end;
+            const double x = std::strtod(text.substr(i, end - i).c_str(), nullptr);
+            if (std::isinf(x)) return std::to_string(line) + ":" + std::to_string(column);
+            column += end - i;
+            i = end - 1;
+            continue;
+        }
+        if (c == '\n') {
+            ++line;
+            column = 1;
+        } else {
+            ++column;
+        }
+    }
+    return "1:1";
 }
 
 }  // namespace
@@ -66,6 +125,11 @@ nlohmann::json parseText(const std::string& text, const std::string& name) {
         if (colon != std::string::npos) what = what.substr(colon + 2);
         throw Error(name + ":" + std::to_string(line) + ":" + std::to_string(column) +
                     ": invalid JSON: " + what);
+    } catch (const nlohmann::json::exception& e) {
+        // A number too large for a double ("1e999") is the one other error the parser
+        // raises, and it names no position: find the number.
+        throw Error(name + ":" + numberOutOfRange(text) + ": invalid JSON: a number too large for a double (" +
+                    std::string(e.what()).substr(std::string(e.what()).find(']') + 2) + ")");
     }
 }
 
@@ -79,7 +143,8 @@ void Node::error(const std::string& what) const {
 }
 
 std::string Node::describe() const {
-    std::string text = value_->dump();
+    std::string text;
+    preview(*value_, text, 40);
     if (text.size() > 40) text = text.substr(0, 37) + "...";
     return text;
 }

@@ -31,6 +31,23 @@
 // rejects all of these with the file and the line, so that whatever reaches
 // tinyobjloader is something it reads correctly; tinyobjloader then does the parsing
 // and the triangulation we keep.
+//
+// What the validation refuses, and why refusing is right (checked against the OBJ
+// files of Debian's assimp-testmodels, tests/test_bad_inputs.cpp):
+// - numbers that are not numbers ("3.1+e2" in assimp's number_formats.obj is not
+//   3.1e2: tinyobjloader reads it as something else, silently);
+// - concave polygons (assimp's concave_polygon.obj: tinyobjloader makes 44 of its 64
+//   triangles, covering 7 times the polygon's area);
+// - text that is not ASCII/UTF-8 (a UTF-16 file is all NUL bytes to tinyobjloader);
+// - files without faces (point clouds, polylines): a Mesh is triangles;
+// - faces of more than kMaxFaceCorners corners: tinyobjloader's ear clipping takes time
+//   quadratic in them (a 20,000-corner face: 1 s; 100,000: 25 s).
+// Everything else that is no triangle data (vp, cstype, deg, curv, curv2, surf, parm,
+// trim, hole, end, con, mg, lod, usemap, bevel, c_interp, ...) passes through and is
+// ignored by tinyobjloader, as are relative (negative) indices, which it resolves.
+// Subdivision tags ('t') are blanked out before tinyobjloader sees them: it keeps up
+// to 3 x 8192 values per tag line and copies every tag into every later shape, so that
+// a 4 KB file of 't' and 'g' lines took 40 s and 4.9 GB (found by tests/fuzz/fuzz_obj).
 
 namespace cg {
 
@@ -76,6 +93,9 @@ std::string quoted(std::string_view text) {
 // The validation pass: one walk over the bytes, numbers parsed with std::from_chars
 // (no streams, no locale), so that it costs a fraction of tinyobjloader's own pass.
 
+// tinyobjloader triangulates a polygon of n corners in O(n^2) steps.
+constexpr size_t kMaxFaceCorners = 4096;
+
 class ObjValidator {
 public:
     ObjValidator(const std::string& path, std::string_view text) : path_(path), text_(text) {}
@@ -84,6 +104,8 @@ public:
 
     size_t vertexCount() const { return positions_.size(); }
     size_t faceCount() const { return faces_; }
+    // Offsets of the statements to hide from tinyobjloader (their keyword's first byte).
+    const std::vector<size_t>& hidden() const { return hidden_; }
 
 private:
     [[noreturn]] void fail(const std::string& what) const { cg::fail(path_, line_, what); }
@@ -106,6 +128,7 @@ private:
     size_t texcoords_ = 0;
     size_t faces_ = 0;
     std::vector<size_t> corners_;  // reused by every face
+    std::vector<size_t> hidden_;
 };
 
 void ObjValidator::run() {
@@ -125,7 +148,12 @@ void ObjValidator::run() {
             } else {
                 char hex[8];
                 std::snprintf(hex, sizeof hex, "0x%02x", c);
-                fail(std::string("byte ") + hex + " is not text; an OBJ file is text (is this a binary file?)");
+                // UTF-16 puts a NUL byte next to every ASCII character.
+                const bool utf16 = c == 0 && text_.size() >= 2 &&
+                                   (text_.compare(0, 2, "\xFE\xFF") == 0 || text_.compare(0, 2, "\xFF\xFE") == 0 ||
+                                    text_[0] == '\0' || text_[1] == '\0');
+                fail(std::string("byte ") + hex + " is not text; an OBJ file is text" +
+                     (utf16 ? " (this one looks like UTF-16: save it as UTF-8 or ASCII)" : " (is this a binary file?)"));
             }
         }
         statement(begin, p);
@@ -166,6 +194,10 @@ void ObjValidator::statement(const char* begin, const char* end) {
         vertexData(keyword, keywordEnd, end);
     } else if (keyword == "f" || keyword == "l" || keyword == "p") {
         element(keyword, keywordEnd, end);
+    } else if (keyword == "t" || keyword == "vw") {
+        // 't' (tinyobjloader's subdivision tags) and 'vw' (its skin weights) carry nothing
+        // the framework draws, and tinyobjloader's readers of both trust their numbers.
+        hidden_.push_back(static_cast<size_t>(begin - text_.data()));
     }
     // Everything else (o, g, s, usemtl, mtllib, vp, curves, ...) does not change the
     // triangles and is left to tinyobjloader, which ignores what it does not know.
@@ -229,6 +261,17 @@ float ObjValidator::number(std::string_view field, std::string_view keyword) {
         fail(quoted(field) + " is not a finite number" + needs());
     }
     if (!std::isfinite(value)) fail(quoted(field) + " is not a finite number" + needs());
+    // tinyobjloader scales the digits by 10^exponent on its own: "0e400" is 0 x inf = NaN
+    // there (found by fuzz_obj).
+    if (const size_t e = field.find_first_of("eE"); e != std::string_view::npos && value == 0.0) {
+        int exponent = 0;
+        const char* x = field.data() + e + 1;
+        if (x < end && *x == '+') ++x;
+        if (std::from_chars(x, end, exponent).ec != std::errc() || exponent > 308) {
+            fail(quoted(field) + " is 0 with an exponent over 308, which tinyobjloader reads as NaN; write 0" +
+                 needs());
+        }
+    }
     if (std::fabs(value) > double(std::numeric_limits<float>::max())) {
         fail(quoted(field) + " is too large for a float" + needs());
     }
@@ -317,6 +360,11 @@ void ObjValidator::element(std::string_view keyword, const char* begin, const ch
         fail("face has " + std::to_string(corners_.size()) + (corners_.size() == 1 ? " vertex" : " vertices") +
              "; a face needs at least 3");
     }
+    if (corners_.size() > kMaxFaceCorners) {
+        fail("face has " + std::to_string(corners_.size()) + " vertices, more than the " +
+             std::to_string(kMaxFaceCorners) +
+             " tinyobjloader triangulates in reasonable time; triangulate the mesh when exporting it");
+    }
     if (corners_.size() >= 4) requireConvex(corners_);
     ++faces_;
 }
@@ -371,10 +419,9 @@ std::string readFile(const std::string& path) {
 
 constexpr uint32_t kNone = std::numeric_limits<uint32_t>::max();
 
-}  // namespace
-
-Mesh loadObj(const std::string& path) {
-    std::string text = readFile(path);
+// The text by value: it is edited (a byte order mark dropped, 't' statements hidden)
+// before tinyobjloader reads it. `path` only names it in messages.
+Mesh parseObjText(std::string text, const std::string& path) {
     // A UTF-8 byte order mark (some Windows tools write one) would make tinyobjloader
     // skip the first line, and with it a vertex.
     if (text.compare(0, 3, "\xEF\xBB\xBF") == 0) text.erase(0, 3);
@@ -386,6 +433,8 @@ Mesh loadObj(const std::string& path) {
             fail(path, 0, "has no faces ('f' lines), only " + std::to_string(validator.vertexCount()) +
                               " vertices; there is nothing to draw");
         }
+        // A comment now, on the same line: line numbers stay as they were.
+        for (size_t offset : validator.hidden()) text[offset] = '#';
     }
 
     // Materials are the scene file's business: tinyobjloader gets an empty .mtl, so
@@ -395,7 +444,7 @@ Mesh loadObj(const std::string& path) {
     config.vertex_color = false;
     tinyobj::ObjReader reader;
     if (!reader.ParseFromString(text, std::string(), config)) {
-        // Only for what the validation leaves to tinyobjloader (its 'vw' extension).
+        // Not expected once the validation has passed; kept so that nothing is silent.
         std::string why = reader.Error();
         while (!why.empty() && (why.back() == '\n' || why.back() == ' ')) why.pop_back();
         fail(path, 0, "tinyobjloader: " + why);
@@ -510,5 +559,13 @@ Mesh loadObj(const std::string& path) {
     }
     return mesh;
 }
+
+}  // namespace
+
+Mesh parseObj(const std::string& text, const std::string& nameForMessages) {
+    return parseObjText(text, nameForMessages);
+}
+
+Mesh loadObj(const std::string& path) { return parseObjText(readFile(path), path); }
 
 }  // namespace cg

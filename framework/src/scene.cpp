@@ -135,6 +135,9 @@ private:
         if (!std::filesystem::exists(path)) {
             node.error("mesh file " + path.string() + " does not exist (paths are relative to the scene file)");
         }
+        if (std::filesystem::is_directory(path)) {
+            node.error("mesh file " + path.string() + " is a folder, not an OBJ file (paths are relative to the scene file)");
+        }
         auto mesh = std::make_shared<const Mesh>(loadObj(path.string()));
         cache_[key] = mesh;
         return mesh;
@@ -270,8 +273,10 @@ glm::mat4 Camera::projection(float aspect) const {
     return glm::perspective(glm::radians(fovY), aspect, nearPlane, farPlane);
 }
 
-Scene loadScene(const std::string& path) {
-    const nlohmann::json document = json::parseFile(path);
+namespace {
+
+// `path` names the scene in messages; mesh files are relative to `baseDir`.
+Scene readScene(const nlohmann::json& document, const std::string& path, const std::string& baseDir) {
     const json::Node root(document, path);
     root.allowKeys({"image", "camera", "background", "ambient", "lights", "materials", "objects", "comment"});
 
@@ -342,7 +347,7 @@ Scene loadScene(const std::string& path) {
         }
     }
 
-    MeshCache meshes(std::filesystem::path(path).parent_path());
+    MeshCache meshes{std::filesystem::path(baseDir)};
     const json::Node objects = root.get("objects");
     if (objects.size() == 0) objects.error("a scene needs at least one object");
     for (size_t i = 0; i < objects.size(); ++i) {
@@ -373,6 +378,16 @@ Scene loadScene(const std::string& path) {
         scene.objects.push_back(std::move(object));
     }
     return scene;
+}
+
+}  // namespace
+
+Scene loadScene(const std::string& path) {
+    return readScene(json::parseFile(path), path, std::filesystem::path(path).parent_path().string());
+}
+
+Scene parseScene(const std::string& text, const std::string& nameForMessages, const std::string& baseDir) {
+    return readScene(json::parseText(text, nameForMessages), nameForMessages, baseDir);
 }
 
 }  // namespace cg

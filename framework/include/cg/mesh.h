@@ -26,6 +26,11 @@ struct Mesh {
 // "meshes/bunny.obj:1042: face refers to vertex 9001 of 2503".
 Mesh loadObj(const std::string& path);
 
+// The same from OBJ text in memory (for tests and fuzzing): messages name
+// `nameForMessages` where loadObj names the path ("<nameForMessages>:<line>: ..."),
+// and the mesh is named after its stem. loadObj is readFile + parseObj.
+Mesh parseObj(const std::string& text, const std::string& nameForMessages);
+
 // Procedural meshes, unit sized and centred at the origin, with exact (analytic) normals.
 Mesh makeUvSphere(int segments, int rings, float radius = 1.0f);   // segments >= 3, rings >= 2
 Mesh makeIcosphere(int subdivisions, float radius = 1.0f);         // 0 = icosahedron

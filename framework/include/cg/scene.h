@@ -72,4 +72,9 @@ struct Scene {
 // cg::Error naming the file and the key path.
 Scene loadScene(const std::string& path);
 
+// The same from scene-file text in memory (for tests and fuzzing): messages name
+// `nameForMessages`, and mesh files are looked up relative to `baseDir` (loadScene
+// passes the scene file's folder). loadScene is reading the file + parseScene.
+Scene parseScene(const std::string& text, const std::string& nameForMessages, const std::string& baseDir);
+
 }  // namespace cg

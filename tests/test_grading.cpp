@@ -118,6 +118,11 @@ TEST_CASE("only the tests asked for are graded", "[grading]") {
     CHECK(g.results["tests"].size() == 2);
     CHECK(g.byId.count("A1T2.halfway.random") == 1);
     CHECK(g.byId.count("A1T2.halfway.extreme") == 1);
+    // A prefix ends where a number ends: A2T1 is lambert's tests, not A2T10's to A2T12's.
+    const Graded lambert = grade("solution", "only-number", "--only A2T1");
+    REQUIRE(lambert.exitCode == 0);
+    CHECK_FALSE(lambert.byId.empty());
+    for (const auto& [id, t] : lambert.byId) CHECK_THAT(id, Catch::Matchers::StartsWith("A2T1."));
     const Graded none = grade("solution", "only-none", "--only A9");
     CHECK(none.exitCode == 2);
     CHECK_THAT(none.output, Contains("no test matches \"A9\""));

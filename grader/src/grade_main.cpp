@@ -3,6 +3,8 @@
 //   cg-grade                         every test, the submission this build was configured with
 //   cg-grade --only A1T1,A1T5        some tests (id prefixes or globs)
 //   cg-grade --results results.json  Gradescope's format (also --junit FILE)
+//   cg-grade --html DIR              the HTML report as DIR/index.html (the report folder
+//                                    always gets one too)
 //   cg-grade bless                   make the references from solutions/ (staff)
 //
 // It exits 0 whenever grading ran, whatever the score, and non-zero only when it could
@@ -10,6 +12,7 @@
 #include "cg/error.h"
 #include "cg/runtime_config.h"
 #include "grading.h"
+#include "html_report.h"
 #include "report.h"
 #include "rubric.h"
 #include "sandbox.h"
@@ -30,19 +33,21 @@ int main(int argc, char** argv) {
     std::signal(SIGPIPE, SIG_IGN);
 
     CLI::App app{"Grades an implementation of the assignments: every test in a child process, scored here."};
-    std::string only, impl = "submission", resultsPath, junitPath, reportDir, rubricPath, backend = "auto";
+    std::string only, impl = "submission", resultsPath, junitPath, htmlDir, reportDir, rubricPath, backend = "auto";
     int jobs = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
-    double timeoutScale = 1.0;
+    double timeoutScale = 1.0, memoryMiB = GradeOptions{}.memoryMiB;
     bool list = false, noColour = false, noSandbox = false;
     app.add_option("--only", only, "grade only these tests: comma-separated id prefixes or globs (A1, A1T2, *extreme)");
     app.add_option("--impl", impl, "the implementation: submission (this build's), solution, stubs, or a test module");
     app.add_option("--results", resultsPath, "also write Gradescope's results.json here");
     app.add_option("--junit", junitPath, "also write JUnit XML here");
-    app.add_option("--report-dir", reportDir, "folder for results.json, junit.xml and the images (default <build>/report)");
+    app.add_option("--html", htmlDir, "also write the HTML report as DIR/index.html (self-contained: images embedded)");
+    app.add_option("--report-dir", reportDir, "folder for results.json, junit.xml, index.html and the images (default <build>/report)");
     app.add_option("--rubric", rubricPath, "the rubric (default grader/rubric.json)");
     app.add_option("--backend", backend, "headless GL: auto, osmesa, egl");
     app.add_option("-j,--jobs", jobs, "tests run at once");
     app.add_option("--timeout-scale", timeoutScale, "multiply every time limit (slow machines, sanitizers)");
+    app.add_option("--memory-mib", memoryMiB, "address space each test may use, in MiB (0: no limit)");
     app.add_flag("--list", list, "list the tests and exit");
     app.add_flag("--no-colour,--no-color", noColour, "plain terminal output");
     app.add_flag("--no-sandbox", noSandbox, "run the workers without Landlock, namespaces or dropping to nobody (debugging)");
@@ -62,6 +67,7 @@ int main(int argc, char** argv) {
         options.backend = backend;
         options.jobs = std::max(1, jobs);
         options.timeoutScale = timeoutScale > 0 ? timeoutScale : 1.0;
+        options.memoryMiB = std::max(0.0, memoryMiB);
         options.reportDir = reportDir.empty() ? options.config.binaryDir + "/report" : reportDir;
         if (rubricPath.empty()) rubricPath = options.config.sourceDir + "/grader/rubric.json";
         if (!fs::exists(options.workerPath)) throw cg::Error(options.workerPath + ": missing; build the project first");
@@ -119,7 +125,18 @@ int main(int argc, char** argv) {
         writeJUnit(options.reportDir + "/junit.xml", results, seconds);
         if (!resultsPath.empty()) writeGradescopeResults(resultsPath, results, seconds);
         if (!junitPath.empty()) writeJUnit(junitPath, results, seconds);
-        std::printf("\nreport: %s/ (results.json, junit.xml, images/)\n", cg::displayPath(options.reportDir).c_str());
+        // The HTML report embeds its images, so a copy elsewhere (--html) is as complete.
+        HtmlReportInfo html;
+        html.title = rubric.title;
+        html.implementation = options.module.name + " (" + cg::displayPath(options.module.dir) + ")";
+        html.sandbox = options.sandbox ? options.sandbox->describe() : "off (--no-sandbox)";
+        html.seconds = seconds;
+        const std::string page = renderHtmlReport(results, html, options.reportDir);
+        writeHtmlFile(options.reportDir + "/index.html", page);
+        if (!htmlDir.empty()) writeHtmlFile((fs::path(htmlDir) / "index.html").string(), page);
+        std::printf("\nreport: %s/index.html (also results.json, junit.xml, images/)\n",
+                    cg::displayPath(options.reportDir).c_str());
+        if (!htmlDir.empty()) std::printf("html: %s/index.html\n", cg::displayPath(htmlDir).c_str());
         return 0;
     } catch (const cg::Error& e) {
         std::fprintf(stderr, "cg-grade: cannot grade: %s\n", e.what());

@@ -173,8 +173,14 @@ std::vector<const RubricTest*> Rubric::select(const std::string& patterns) const
     for (const RubricTest& t : tests) {
         bool match = list.empty();
         for (size_t i = 0; i < list.size(); ++i) {
-            const std::string glob = list[i].find('*') != std::string::npos ? list[i] : list[i] + "*";
-            if (fnmatch(glob.c_str(), t.id.c_str(), FNM_CASEFOLD) == 0) {
+            const std::string& p = list[i];
+            const bool isGlob = p.find_first_of("*?[") != std::string::npos;
+            // A prefix ends where a number ends: A2T1 is not a prefix of A2T10.
+            const auto isDigit = [](char c) { return c >= '0' && c <= '9'; };
+            const bool cutsNumber = !isGlob && !p.empty() && t.id.size() > p.size() && isDigit(p.back()) &&
+                                    isDigit(t.id[p.size()]);
+            const std::string glob = isGlob ? p : p + "*";
+            if (!cutsNumber && fnmatch(glob.c_str(), t.id.c_str(), FNM_CASEFOLD) == 0) {
                 match = true;
                 used[i] = true;
             }

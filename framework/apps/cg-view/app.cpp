@@ -1,0 +1,395 @@
+#include "app.h"
+
+#include "cg/error.h"
+
+#include <GLFW/glfw3.h>
+#include <algorithm>
+#include <csignal>
+#include <cstdio>
+#include <glad/gl.h>
+#include <imgui.h>
+#include <set>
+
+namespace cg::view {
+
+namespace {
+
+volatile std::sig_atomic_t stopRequested = 0;
+
+constexpr float kRadiansPerPixel = 0.01f;
+constexpr int kPanelWidth = 390;  // pixels, at the right; the views share the rest
+
+const ReflectionModel kModels[] = {
+    ReflectionModel::Lambert,      ReflectionModel::Phong,        ReflectionModel::PhongNormalized,
+    ReflectionModel::BlinnPhong,   ReflectionModel::BlinnPhongNormalized, ReflectionModel::CookTorrance,
+    ReflectionModel::Ward,         ReflectionModel::Mirror,
+};
+
+ReflectionModel nextModel(ReflectionModel model, int step) {
+    const int count = static_cast<int>(std::size(kModels));
+    int i = 0;
+    while (i < count && kModels[i] != model) ++i;
+    return kModels[((i + step) % count + count) % count];
+}
+
+Compare parseCompare(const std::string& text) {
+    if (text == "models") return Compare::Models;
+    if (text == "impl") return Compare::Implementations;
+    if (text == "path") return Compare::Paths;
+    if (text == "none") return Compare::None;
+    throw Error("--compare " + text + ": expected none, models, impl or path");
+}
+
+// The light the mouse moves: the first point light, else the first directional one.
+Light* movableLight(Scene& scene) {
+    for (Light& light : scene.lights) {
+        if (light.type == Light::Type::Point) return &light;
+    }
+    return scene.lights.empty() ? nullptr : &scene.lights.front();
+}
+
+}  // namespace
+
+void requestStop(int) { stopRequested = 1; }
+
+App::App(const Options& options)
+    : options_(options),
+      config_(RuntimeConfig::load()),
+      loaded_(loadScene(options.scenePath)),
+      scene_(loaded_),
+      window_(options.width, options.height, "cg-view: " + displayPath(options.scenePath)) {
+    impl_ = config_.module(options.impl).name;  // throws, listing the known names
+    path_ = options.path == "software" ? RenderPath::Software : RenderPath::GL;
+    compare_ = parseCompare(options.compare);
+    compareImpl_ = options.compareImpl;
+    if (compare_ == Compare::Implementations && !config_.hasModule(compareImpl_)) {
+        throw Error("--compare impl: this build has no \"" + compareImpl_ +
+                    "\" implementation (the solutions exist only in a staff build, where solutions/ is)");
+    }
+    if (!options.model.empty()) {
+        ReflectionModel model;
+        if (!parseReflectionModel(options.model, model)) throw Error("--model " + options.model + ": no such model");
+        for (SceneMaterial& m : scene_.materials) m.model = model;
+    }
+    if (!options.shading.empty()) {
+        ShadingMode mode;
+        if (!parseShadingMode(options.shading, mode)) throw Error("--shading " + options.shading + ": expected flat, gouraud or phong");
+        for (SceneObject& o : scene_.objects) o.shading = mode;
+    }
+    if (!options.compareModel.empty()) {
+        if (!parseReflectionModel(options.compareModel, compareModel_)) {
+            throw Error("--compare-model " + options.compareModel + ": no such model");
+        }
+    } else if (!scene_.materials.empty()) {
+        compareModel_ = nextModel(scene_.materials.front().model, 1);
+    }
+    showUi_ = !options.noUi;
+    resetView();
+
+    // Every implementation the panel offers; the watch covers all their shader folders.
+    std::vector<std::string> folders;
+    for (const std::string& name : implementationNames()) {
+        for (const std::string& folder : implementation(name).shaderFolders()) {
+            if (std::find(folders.begin(), folders.end(), folder) == folders.end()) folders.push_back(folder);
+        }
+    }
+    watch_ = std::make_unique<ShaderWatch>(folders);
+    std::printf("cg-view: %s on %s\n", displayPath(options.scenePath).c_str(), window_.glDescription().c_str());
+    std::fflush(stdout);
+}
+
+std::vector<std::string> App::implementationNames() const {
+    std::vector<std::string> names;
+    for (const char* name : {"submission", "solution", "stubs"}) {
+        if (config_.hasModule(name)) names.push_back(name);
+    }
+    if (std::find(names.begin(), names.end(), impl_) == names.end()) names.push_back(impl_);
+    return names;
+}
+
+Implementation& App::implementation(const std::string& name) {
+    auto& slot = impls_[name];
+    if (!slot) {
+        const std::string shaderDir = name == impl_ ? options_.shaderDir : std::string();
+        slot = std::make_unique<Implementation>(config_, config_.module(name), shaderDir, options_.threads);
+    }
+    return *slot;
+}
+
+// ---------------------------------------------------------------------------
+// Editing
+
+std::vector<int> App::selectedObjects() const {
+    std::vector<int> objects;
+    for (int i = 0; i < static_cast<int>(scene_.objects.size()); ++i) {
+        if (selected_ < 0 || selected_ == i) objects.push_back(i);
+    }
+    return objects;
+}
+
+std::vector<int> App::selectedMaterials() const {
+    std::vector<int> materials;
+    for (int i : selectedObjects()) {
+        const int m = scene_.objects[static_cast<size_t>(i)].material;
+        if (std::find(materials.begin(), materials.end(), m) == materials.end()) materials.push_back(m);
+    }
+    return materials;
+}
+
+void App::setModel(ReflectionModel model) {
+    for (int m : selectedMaterials()) scene_.materials[static_cast<size_t>(m)].model = model;
+}
+
+void App::setShading(ShadingMode mode) {
+    for (int i : selectedObjects()) scene_.objects[static_cast<size_t>(i)].shading = mode;
+}
+
+void App::resetView() {
+    scene_.camera = loaded_.camera;
+    scene_.lights = loaded_.lights;
+    orbit_ = Orbit::through(loaded_.camera.eye, loaded_.camera.target, loaded_.camera.up);
+    cameraMoved_ = false;
+    if (Light* light = movableLight(scene_)) {
+        const glm::vec3 p = light->type == Light::Type::Point
+                                ? light->position
+                                : scene_.camera.target - glm::normalize(light->direction) * orbit_.distance;
+        lightOrbit_ = Orbit::through(p, scene_.camera.target, scene_.camera.up);
+    }
+}
+
+// Until the camera is dragged, exactly the scene's camera: the first frames match
+// cg-render's image of the scene to the last bit the driver allows.
+Camera App::camera() const { return cameraMoved_ ? orbitCamera(scene_.camera, orbit_) : scene_.camera; }
+
+void App::moveLight(float dx, float dy) {
+    Light* light = movableLight(scene_);
+    if (!light) return;
+    lightOrbit_.rotate(dx, dy);
+    if (light->type == Light::Type::Point) {
+        light->position = lightOrbit_.position();
+    } else {
+        light->direction = glm::normalize(lightOrbit_.target - lightOrbit_.position());
+    }
+}
+
+// ---------------------------------------------------------------------------
+// Input
+
+void App::handleMouse() {
+    const ImGuiIO& io = ImGui::GetIO();
+    if (io.WantCaptureMouse) return;
+    const bool shift = io.KeyShift;
+    const float dx = io.MouseDelta.x * kRadiansPerPixel, dy = io.MouseDelta.y * kRadiansPerPixel;
+    if (io.MouseDown[0] && !shift && (dx != 0.0f || dy != 0.0f)) {
+        orbit_.rotate(dx, dy);
+        cameraMoved_ = true;
+    }
+    if ((io.MouseDown[1] || (io.MouseDown[0] && shift)) && (dx != 0.0f || dy != 0.0f)) moveLight(dx, dy);
+    if (io.MouseWheel != 0.0f) {
+        orbit_.zoom(io.MouseWheel);
+        cameraMoved_ = true;
+    }
+}
+
+void App::handleKeys() {
+    GLFWwindow* w = window_.handle();
+    auto pressed = [&](int key) {
+        const bool down = glfwGetKey(w, key) == GLFW_PRESS;
+        const bool was = keyWasDown_[key];
+        keyWasDown_[key] = down;
+        return down && !was;
+    };
+    const bool typing = ImGui::GetIO().WantCaptureKeyboard;
+    const bool shift = glfwGetKey(w, GLFW_KEY_LEFT_SHIFT) == GLFW_PRESS || glfwGetKey(w, GLFW_KEY_RIGHT_SHIFT) == GLFW_PRESS;
+    // Every key is polled each frame (even while typing) so that its edge is not
+    // mistaken for a new press afterwards.
+    const bool model = pressed(GLFW_KEY_M), shading = pressed(GLFW_KEY_S), path = pressed(GLFW_KEY_G),
+               compare = pressed(GLFW_KEY_C), tab = pressed(GLFW_KEY_TAB), reset = pressed(GLFW_KEY_R),
+               hide = pressed(GLFW_KEY_H), shot = pressed(GLFW_KEY_P) | pressed(GLFW_KEY_F12),
+               quit = pressed(GLFW_KEY_ESCAPE) | pressed(GLFW_KEY_Q);
+    if (typing) return;
+    const std::vector<int> materials = selectedMaterials();
+    if (model && !materials.empty()) {
+        setModel(nextModel(scene_.materials[static_cast<size_t>(materials.front())].model, shift ? -1 : 1));
+    }
+    if (shading && !selectedObjects().empty()) {
+        const ShadingMode mode = scene_.objects[static_cast<size_t>(selectedObjects().front())].shading;
+        setShading(mode == ShadingMode::Flat ? ShadingMode::Gouraud
+                   : mode == ShadingMode::Gouraud ? ShadingMode::Phong : ShadingMode::Flat);
+    }
+    if (path) path_ = path_ == RenderPath::GL ? RenderPath::Software : RenderPath::GL;
+    if (compare) {
+        const bool haveOther = config_.hasModule(compareImpl_) && compareImpl_ != impl_;
+        compare_ = compare_ == Compare::None ? Compare::Models
+                   : compare_ == Compare::Models ? (haveOther ? Compare::Implementations : Compare::Paths)
+                   : compare_ == Compare::Implementations ? Compare::Paths : Compare::None;
+    }
+    if (tab) {
+        const int count = static_cast<int>(scene_.objects.size());
+        selected_ = selected_ + 1 >= count ? -1 : selected_ + 1;
+    }
+    if (reset) resetView();
+    if (hide) showUi_ = !showUi_;
+    if (shot) screenshotRequested_ = true;
+    if (quit) window_.requestClose();
+}
+
+// ---------------------------------------------------------------------------
+// Drawing
+
+std::vector<App::View> App::views() const {
+    auto* self = const_cast<App*>(this);  // implementations are made on first use
+    Scene base = scene_;
+    base.camera = camera();
+    const std::string model = scene_.materials.empty() ? "" : toString(scene_.materials.front().model);
+    std::vector<View> views;
+    views.push_back({&self->implementation(impl_), path_, base, impl_ + " | " + toString(path_)});
+    View right = views.front();
+    switch (compare_) {
+        case Compare::None: return views;
+        case Compare::Models:
+            for (int m : selectedMaterials()) right.scene.materials[static_cast<size_t>(m)].model = compareModel_;
+            break;
+        case Compare::Implementations:
+            right.impl = &self->implementation(compareImpl_);
+            break;
+        case Compare::Paths:
+            right.path = path_ == RenderPath::GL ? RenderPath::Software : RenderPath::GL;
+            break;
+    }
+    right.label = right.impl->name() + " | " + toString(right.path);
+    if (compare_ == Compare::Models) {
+        views.front().label += std::string(" | ") + (selectedMaterials().empty() ? "" : toString(scene_.materials[static_cast<size_t>(selectedMaterials().front())].model));
+        right.label += std::string(" | ") + toString(compareModel_);
+    }
+    views.push_back(right);
+    return views;
+}
+
+int App::panelWidth(int fbWidth) const { return showUi_ ? std::min(kPanelWidth, fbWidth / 2) : 0; }
+
+Rect App::viewRect(int side, int sides, int fbWidth, int fbHeight) const {
+    const int width = (fbWidth - panelWidth(fbWidth)) / sides;
+    return Rect{side * width, 0, width, fbHeight};
+}
+
+void App::reloadIfChanged(const std::vector<View>& views) {
+    if (!watch_->changed()) return;
+    for (const View& view : views) {
+        if (view.path == RenderPath::GL) view.impl->shadersChanged(view.scene);
+    }
+    std::printf("cg-view: shader files changed, recompiled\n");
+    std::fflush(stdout);
+}
+
+void App::report(int side, const std::string& error) {
+    errors_[side] = error;
+    if (error == printed_[side]) return;
+    printed_[side] = error;
+    if (!error.empty()) {
+        std::fprintf(stderr, "cg-view: %s\n", error.c_str());
+    } else {
+        std::printf("cg-view: view %d draws again without errors\n", side + 1);
+        std::fflush(stdout);
+    }
+}
+
+void App::drawViews(std::vector<View>& views, int fbWidth, int fbHeight) {
+    glBindFramebuffer(GL_FRAMEBUFFER, 0);
+    glViewport(0, 0, fbWidth, fbHeight);
+    glClearColor(0.1f, 0.1f, 0.11f, 1.0f);
+    glClear(GL_COLOR_BUFFER_BIT);
+    const int sides = static_cast<int>(views.size());
+    for (int side = 0; side < sides; ++side) {
+        View& view = views[static_cast<size_t>(side)];
+        const Rect rect = viewRect(side, sides, fbWidth, fbHeight);
+        if (rect.width <= 0 || rect.height <= 0) continue;
+        report(side, view.impl->draw(view.path, view.scene, targets_[side], rect.width, rect.height));
+        presenter_.present(targets_[side].texture(), rect, view.path == RenderPath::Software);
+    }
+    for (int side = sides; side < 2; ++side) report(side, "");
+}
+
+void App::drawOverlays(const std::vector<View>& views) {
+    int fbWidth, fbHeight;
+    window_.framebufferSize(fbWidth, fbHeight);
+    const ImVec2 scale(ImGui::GetIO().DisplayFramebufferScale);
+    const int sides = static_cast<int>(views.size());
+    for (int side = 0; side < sides; ++side) {
+        const Rect rect = viewRect(side, sides, fbWidth, fbHeight);
+        const ImVec2 topLeft(static_cast<float>(rect.x) / scale.x, 0.0f);
+        const float width = static_cast<float>(rect.width) / scale.x;
+        if (showUi_) {
+            ImGui::GetForegroundDrawList()->AddText(ImVec2(topLeft.x + 8.0f, 6.0f), IM_COL32(230, 230, 230, 255),
+                                                    views[static_cast<size_t>(side)].label.c_str());
+        }
+        const std::string& error = errors_[side];
+        if (error.empty()) continue;
+        // The error stays on screen until the file is fixed; the view behind it keeps
+        // drawing the last shaders that compiled.
+        const float height = static_cast<float>(rect.height) / scale.y;
+        ImGui::SetNextWindowPos(ImVec2(topLeft.x + 8.0f, height * 0.55f));
+        ImGui::SetNextWindowSize(ImVec2(width - 16.0f, height * 0.45f - 8.0f));
+        ImGui::SetNextWindowBgAlpha(0.8f);
+        const std::string id = "##error" + std::to_string(side);
+        ImGui::Begin(id.c_str(), nullptr, ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_NoSavedSettings |
+                                              ImGuiWindowFlags_NoFocusOnAppearing | ImGuiWindowFlags_NoNav);
+        ImGui::PushStyleColor(ImGuiCol_Text, IM_COL32(255, 110, 100, 255));
+        ImGui::TextWrapped("%s", error.c_str());
+        ImGui::PopStyleColor();
+        ImGui::PushStyleColor(ImGuiCol_Text, IM_COL32(160, 160, 160, 255));
+        ImGui::TextWrapped("Save the file to try again; the view shows the last shaders that compiled.");
+        ImGui::PopStyleColor();
+        ImGui::End();
+    }
+}
+
+void App::saveScreenshot(const std::string& path) {
+    writePng(window_.readBackBuffer(), path);
+    std::printf("cg-view: wrote %s\n", path.c_str());
+    std::fflush(stdout);
+}
+
+int App::run() {
+    while (!window_.shouldClose() && !stopRequested) {
+        times_.frameStarted();
+        window_.beginFrame();
+        handleMouse();
+        handleKeys();
+        std::vector<View> current = views();
+        reloadIfChanged(current);
+        int fbWidth, fbHeight;
+        window_.framebufferSize(fbWidth, fbHeight);
+        drawViews(current, fbWidth, fbHeight);
+        if (showUi_) drawPanel(fbWidth, fbHeight);
+        drawOverlays(current);
+        window_.drawUi();
+        ++frame_;
+        const bool last = options_.frames > 0 && frame_ >= options_.frames;
+        if (last && !options_.screenshot.empty()) saveScreenshot(options_.screenshot);
+        if (screenshotRequested_) {
+            screenshotRequested_ = false;
+            saveScreenshot("cg-view-" + std::to_string(++screenshots_) + ".png");
+        }
+        if (!todosPrinted_ && frame_ == 1) {
+            todosPrinted_ = true;
+            for (const gl::GlslTodo& todo : current.front().impl->glslTodos()) {
+                std::printf("note: %s:%d: CG_TODO(%s) is still there\n", todo.file.c_str(), todo.line, todo.tag.c_str());
+            }
+            std::printf("cg-view: first frame drawn\n");
+            std::fflush(stdout);
+        }
+        window_.swap();
+        if (last) break;
+    }
+    if (options_.printFrameTime) {
+        int fbWidth, fbHeight;
+        window_.framebufferSize(fbWidth, fbHeight);
+        std::printf("frame time: mean %.2f ms, p95 %.2f ms over %zu frames (%dx%d, %s path%s, %s)\n", times_.mean(),
+                    times_.p95(), times_.count(), fbWidth, fbHeight, toString(path_),
+                    compare_ == Compare::None ? "" : ", side by side", showUi_ ? "panel shown" : "no panel");
+    }
+    return 0;
+}
+
+}  // namespace cg::view

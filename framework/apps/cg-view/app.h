@@ -1,0 +1,119 @@
+#pragma once
+// cg-view's state and frame loop: a scene, one or two views of it side by side with one
+// camera, the panel that edits it, hot reload of the student shaders, screenshots and
+// frame times.
+#include "cg/runtime_config.h"
+#include "cg/scene.h"
+#include "display.h"
+#include "frame_times.h"
+#include "lobe_plot.h"
+#include "orbit_camera.h"
+#include "scene_view.h"
+#include "shader_watch.h"
+#include "window.h"
+
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace cg::view {
+
+struct Options {
+    std::string scenePath;
+    std::string impl = "submission";
+    std::string path = "gl";
+    std::string compare = "none";  // none, models, impl, path
+    std::string compareModel;      // the right view's model for --compare models
+    std::string compareImpl = "solution";
+    std::string shaderDir;         // searched first for student shader files
+    std::string model, shading;    // override every object's, at the start
+    int width = 1280, height = 720;
+    int threads = 0;               // software path; 0: every core
+    bool noUi = false;
+    int frames = 0;                // > 0: quit after this many frames
+    std::string screenshot;        // with frames: the PNG written after the last frame
+    bool printFrameTime = false;
+};
+
+// A signal handler: the frame loop ends after the current frame.
+void requestStop(int signal);
+
+// What the right-hand view differs in.
+enum class Compare { None, Models, Implementations, Paths };
+
+class App {
+public:
+    // Loads the scene and opens the window; throws cg::Error naming what is wrong.
+    explicit App(const Options& options);
+    // Runs until the window closes or --frames are done; the exit status.
+    int run();
+
+private:
+    struct View {
+        Implementation* impl;
+        RenderPath path;
+        Scene scene;
+        std::string label;
+    };
+
+    // One frame, in order.
+    void handleMouse();
+    void handleKeys();
+    void reloadIfChanged(const std::vector<View>& views);
+    std::vector<View> views() const;
+    void drawViews(std::vector<View>& views, int fbWidth, int fbHeight);
+    void drawPanel(int fbWidth, int fbHeight);  // panel.cpp
+    void drawPlots();                           // panel.cpp
+    void drawOverlays(const std::vector<View>& views);
+
+    // Editing.
+    std::vector<int> selectedObjects() const;  // every object when none is selected
+    std::vector<int> selectedMaterials() const;
+    void setModel(ReflectionModel model);
+    void setShading(ShadingMode mode);
+    void resetView();
+    Camera camera() const;
+    void moveLight(float dx, float dy);
+    Rect viewRect(int side, int sides, int fbWidth, int fbHeight) const;
+    int panelWidth(int fbWidth) const;
+    std::vector<std::string> implementationNames() const;
+    Implementation& implementation(const std::string& name);
+    void report(int side, const std::string& error);
+    void saveScreenshot(const std::string& path);
+
+    Options options_;
+    RuntimeConfig config_;
+    Scene loaded_;  // as the file says, for reset
+    Scene scene_;   // as edited
+    Window window_;
+    Presenter presenter_;
+    RenderTarget targets_[2];
+    std::map<std::string, std::unique_ptr<Implementation>> impls_;
+    std::unique_ptr<ShaderWatch> watch_;
+
+    std::string impl_;
+    RenderPath path_ = RenderPath::GL;
+    Compare compare_ = Compare::None;
+    ReflectionModel compareModel_ = ReflectionModel::CookTorrance;
+    std::string compareImpl_;
+    int selected_ = -1;  // object index; -1: all objects
+    Orbit orbit_, lightOrbit_;
+    bool cameraMoved_ = false;
+    float incidence_ = 30.0f;  // the plots' light angle, degrees
+    bool showUi_ = true;
+    std::string errors_[2];
+    std::string printed_[2];  // what stderr was last told, so each error prints once
+    bool todosPrinted_ = false;
+
+    FrameTimes times_;
+    int frame_ = 0;
+    int screenshots_ = 0;
+    bool screenshotRequested_ = false;
+    std::map<int, bool> keyWasDown_;
+    ImageTexture spheres_[2];
+    std::string plotKey_, plotError_;
+    std::vector<LobeCurve> plotCurves_;
+};
+
+}  // namespace cg::view

@@ -1,0 +1,63 @@
+// cg-view: the live viewer. A scene file in a window; the reflection model, the shading
+// mode, the path and the material switched and dragged live; two views side by side;
+// the student's shaders recompiled when saved; BRDF plots.
+//
+//   cg-view meshes/scenes/a3_bunny.json
+//   cg-view meshes/scenes/a3_bunny.json --compare impl          (staff: submission | solution)
+//   cg-view scene.json --frames 30 --screenshot view.png         (scripted: 30 frames, a PNG)
+//   cg-view scene.json --frames 300 --print-frame-time --no-ui   (frame time)
+#include "app.h"
+
+#include "cg/error.h"
+
+#include <CLI/CLI.hpp>
+#include <csignal>
+#include <cstdio>
+
+int main(int argc, char** argv) {
+    CLI::App cli{"The live viewer: a scene in a window, models, shading modes and parameters switched live."};
+    cg::view::Options o;
+    std::string size;
+    cli.add_option("scene", o.scenePath, "scene file (JSON, see meshes/scenes/README.md)")->required();
+    cli.add_option("--impl", o.impl, "implementation: submission (this build's), solution, stubs");
+    cli.add_option("--path", o.path, "gl (the shaders) or software (the C++ stages, the rasterizer)")
+        ->check(CLI::IsMember({"gl", "software"}));
+    cli.add_option("--compare", o.compare,
+                   "side by side: none, models (--compare-model on the right), impl (--compare-impl on the "
+                   "right), path (GL | software)")
+        ->check(CLI::IsMember({"none", "models", "impl", "path"}));
+    cli.add_option("--compare-model", o.compareModel, "the right view's reflection model (--compare models)");
+    cli.add_option("--compare-impl", o.compareImpl, "the right view's implementation (--compare impl)");
+    cli.add_option("--shader-dir", o.shaderDir,
+                   "a folder searched first for the student shader files (e.g. a copy of assignments/shaders)");
+    cli.add_option("--model", o.model, "every material's reflection model at the start (lambert, phong, ...)");
+    cli.add_option("--shading", o.shading, "every object's shading mode at the start (flat, gouraud, phong)");
+    cli.add_option("--size", size, "window size, WIDTHxHEIGHT (default 1280x720)");
+    cli.add_option("--threads", o.threads, "software path: threads (0: all cores)");
+    cli.add_flag("--no-ui", o.noUi, "no panel, no labels: only the 3D view (H shows the panel)");
+    cli.add_option("--frames", o.frames, "quit after this many frames (scripted use)");
+    cli.add_option("--screenshot", o.screenshot, "with --frames: save the window after the last frame as this PNG");
+    cli.add_flag("--print-frame-time,--benchmark", o.printFrameTime,
+                 "print the mean and 95th percentile frame time at the end");
+    CLI11_PARSE(cli, argc, argv);
+    if (!size.empty() && std::sscanf(size.c_str(), "%dx%d", &o.width, &o.height) != 2) {
+        std::fprintf(stderr, "cg-view: --size %s: expected WIDTHxHEIGHT, e.g. 1280x720\n", size.c_str());
+        return 2;
+    }
+    if (o.width <= 0 || o.height <= 0 || o.width > 16384 || o.height > 16384) {
+        std::fprintf(stderr, "cg-view: --size %dx%d: out of range\n", o.width, o.height);
+        return 2;
+    }
+    if (!o.screenshot.empty() && o.frames <= 0) o.frames = 1;
+    // SIGTERM or Ctrl-C ends the loop after the frame (frame times printed, exit 0), so
+    // scripts and tests can stop a viewer they started without --frames.
+    std::signal(SIGTERM, cg::view::requestStop);
+    std::signal(SIGINT, cg::view::requestStop);
+    try {
+        cg::view::App app(o);
+        return app.run();
+    } catch (const cg::Error& e) {
+        std::fprintf(stderr, "cg-view: %s\n", e.what());
+        return 1;
+    }
+}

@@ -1,0 +1,193 @@
+// The ImGui panel at the right: what is drawn and how, the selected objects' material,
+// the plots, and the keys.
+#include "app.h"
+#include "lobe_plot.h"
+
+#include <imgui.h>
+
+namespace cg::view {
+
+namespace {
+
+const ReflectionModel kPanelModels[] = {
+    ReflectionModel::Lambert,    ReflectionModel::Phong,        ReflectionModel::PhongNormalized,
+    ReflectionModel::BlinnPhong, ReflectionModel::BlinnPhongNormalized, ReflectionModel::CookTorrance,
+    ReflectionModel::Ward,       ReflectionModel::Mirror,
+};
+
+bool modelCombo(const char* label, ReflectionModel& model) {
+    bool changed = false;
+    if (ImGui::BeginCombo(label, toString(model))) {
+        for (ReflectionModel m : kPanelModels) {
+            if (ImGui::Selectable(toString(m), m == model)) {
+                model = m;
+                changed = true;
+            }
+        }
+        ImGui::EndCombo();
+    }
+    return changed;
+}
+
+const char* kKeys =
+    "left drag   orbit          wheel   zoom\n"
+    "right drag  move the light (or shift + left drag)\n"
+    "M / shift+M next / previous reflection model\n"
+    "S           next shading mode (flat, Gouraud, Phong)\n"
+    "G           GL or software path\n"
+    "C           side by side: models, impl, paths, off\n"
+    "Tab         select the next object (or all)\n"
+    "R           reset camera and light\n"
+    "H           hide / show this panel\n"
+    "P, F12      screenshot (cg-view-N.png)\n"
+    "Esc, Q      quit";
+
+}  // namespace
+
+void App::drawPanel(int fbWidth, int fbHeight) {
+    const ImVec2 scale = ImGui::GetIO().DisplayFramebufferScale;
+    const float width = static_cast<float>(panelWidth(fbWidth)) / scale.x;
+    ImGui::SetNextWindowPos(ImVec2(static_cast<float>(fbWidth) / scale.x - width, 0.0f));
+    ImGui::SetNextWindowSize(ImVec2(width, static_cast<float>(fbHeight) / scale.y));
+    ImGui::Begin("cg-view", nullptr, ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoCollapse);
+
+    ImGui::TextWrapped("%s", displayPath(scene_.path).c_str());
+    const double ms = times_.recent();
+    ImGui::Text("%.1f ms per frame (%.0f fps)", ms, ms > 0.0 ? 1000.0 / ms : 0.0);
+
+    // What draws.
+    if (ImGui::BeginCombo("implementation", impl_.c_str())) {
+        for (const std::string& name : implementationNames()) {
+            if (ImGui::Selectable(name.c_str(), name == impl_)) impl_ = name;
+        }
+        ImGui::EndCombo();
+    }
+    int path = path_ == RenderPath::GL ? 0 : 1;
+    ImGui::RadioButton("GL", &path, 0);
+    ImGui::SameLine();
+    ImGui::RadioButton("software", &path, 1);
+    path_ = path == 0 ? RenderPath::GL : RenderPath::Software;
+
+    const bool haveOther = config_.hasModule(compareImpl_) && compareImpl_ != impl_;
+    const char* compareNames[] = {"off", "two models", "submission | solution", "GL | software"};
+    int compare = static_cast<int>(compare_);
+    ImGui::Combo("side by side", &compare, compareNames, 4);
+    if (compare == static_cast<int>(Compare::Implementations) && !haveOther) {
+        compare = static_cast<int>(Compare::None);
+    }
+    compare_ = static_cast<Compare>(compare);
+    if (compare_ == Compare::Implementations) ImGui::TextDisabled("right: %s", compareImpl_.c_str());
+    if (compare_ == Compare::Models) modelCombo("right model", compareModel_);
+
+    // What is edited.
+    ImGui::Separator();
+    const std::string current = selected_ < 0 ? "all objects" : scene_.objects[static_cast<size_t>(selected_)].name;
+    if (ImGui::BeginCombo("object", current.c_str())) {
+        if (ImGui::Selectable("all objects", selected_ < 0)) selected_ = -1;
+        for (int i = 0; i < static_cast<int>(scene_.objects.size()); ++i) {
+            const std::string name = scene_.objects[static_cast<size_t>(i)].name + "##" + std::to_string(i);
+            if (ImGui::Selectable(name.c_str(), selected_ == i)) selected_ = i;
+        }
+        ImGui::EndCombo();
+    }
+    const std::vector<int> objects = selectedObjects();
+    const std::vector<int> materials = selectedMaterials();
+    if (!objects.empty()) {
+        int mode = static_cast<int>(scene_.objects[static_cast<size_t>(objects.front())].shading);
+        const int before = mode;
+        ImGui::RadioButton("flat", &mode, 0);
+        ImGui::SameLine();
+        ImGui::RadioButton("Gouraud", &mode, 1);
+        ImGui::SameLine();
+        ImGui::RadioButton("Phong", &mode, 2);
+        if (mode != before) setShading(static_cast<ShadingMode>(mode));
+    }
+    if (!materials.empty()) {
+        // The first selected material is shown; an edit is written to every selected one.
+        SceneMaterial edited = scene_.materials[static_cast<size_t>(materials.front())];
+        bool changed = modelCombo("model", edited.model);
+        Material& m = edited.params;
+        changed |= ImGui::ColorEdit3("kd", &m.kd.x, ImGuiColorEditFlags_Float);
+        changed |= ImGui::ColorEdit3("ks", &m.ks.x, ImGuiColorEditFlags_Float);
+        changed |= ImGui::SliderFloat("shininess", &m.shininess, 0.0f, 10000.0f, "%.1f", ImGuiSliderFlags_Logarithmic);
+        changed |= ImGui::SliderFloat("roughness", &m.roughness, 1e-3f, 1.0f, "%.3f", ImGuiSliderFlags_Logarithmic);
+        changed |= ImGui::SliderFloat3("eta", &m.eta.x, 0.01f, 10.0f, "%.2f", ImGuiSliderFlags_Logarithmic);
+        changed |= ImGui::SliderFloat3("k", &m.k.x, 0.0f, 10.0f, "%.2f");
+        if (edited.model == ReflectionModel::Ward) {
+            changed |= ImGui::SliderFloat2("alpha", &m.alpha.x, 0.01f, 1.0f, "%.3f", ImGuiSliderFlags_Logarithmic);
+        }
+        if (changed) {
+            for (int i : materials) {
+                scene_.materials[static_cast<size_t>(i)].model = edited.model;
+                scene_.materials[static_cast<size_t>(i)].params = m;
+            }
+        }
+    }
+    if (ImGui::Button("reset camera and light")) resetView();
+    ImGui::SameLine();
+    if (ImGui::Button("screenshot")) screenshotRequested_ = true;
+
+    ImGui::Separator();
+    drawPlots();
+    ImGui::Separator();
+    if (ImGui::CollapsingHeader("keys")) ImGui::TextUnformatted(kKeys);
+    ImGui::End();
+}
+
+void App::drawPlots() {
+    const std::vector<int> materials = selectedMaterials();
+    if (materials.empty()) return;
+    const SceneMaterial& material = scene_.materials[static_cast<size_t>(materials.front())];
+    ImGui::SliderFloat("light angle", &incidence_, 0.0f, 89.0f, "%.0f deg");
+
+    // Which BRDFs: the left view's, and the right view's where it differs in the BRDF.
+    struct Lobe {
+        Implementation* impl;
+        ReflectionModel model;
+        std::string label;
+        unsigned colour;
+    };
+    std::vector<Lobe> lobes{{&implementation(impl_), material.model, impl_ + ": " + toString(material.model),
+                             IM_COL32(235, 90, 80, 255)}};
+    if (compare_ == Compare::Models) {
+        lobes.push_back({&implementation(impl_), compareModel_, toString(compareModel_), IM_COL32(90, 170, 255, 255)});
+    } else if (compare_ == Compare::Implementations) {
+        lobes.push_back({&implementation(compareImpl_), material.model, compareImpl_ + ": " + toString(material.model),
+                         IM_COL32(90, 170, 255, 255)});
+    }
+    // Recomputed only when what they show changes: the spheres cost ~10^4 BRDF calls each.
+    std::string key = std::to_string(incidence_);
+    for (const Lobe& lobe : lobes) key += "|" + lobe.impl->name() + ":" + toString(lobe.model);
+    const Material& p = material.params;
+    const float fields[] = {p.ka.x, p.ka.y, p.ka.z, p.kd.x, p.kd.y, p.kd.z, p.ks.x, p.ks.y, p.ks.z, p.shininess,
+                            p.roughness, p.eta.x, p.eta.y, p.eta.z, p.k.x, p.k.y, p.k.z, p.alpha.x, p.alpha.y,
+                            scene_.ambient.x, scene_.ambient.y, scene_.ambient.z};
+    for (float f : fields) key += "," + std::to_string(f);
+    if (key != plotKey_) {
+        plotKey_ = key;
+        plotCurves_.clear();
+        plotError_.clear();
+        try {
+            for (size_t i = 0; i < lobes.size(); ++i) {
+                const CourseModule& course = lobes[i].impl->course();
+                plotCurves_.push_back(
+                    lobeCurve(course, lobes[i].model, p, incidence_, lobes[i].label, lobes[i].colour));
+                spheres_[i].upload(litSphere(course, lobes[i].model, p, incidence_, scene_.ambient, 96));
+            }
+        } catch (const Error& e) {
+            plotError_ = e.what();
+        }
+    }
+    if (!plotError_.empty()) {
+        ImGui::TextWrapped("plots: %s", plotError_.c_str());
+        return;
+    }
+    ImGui::TextUnformatted("f_r cos theta_v in the plane of incidence");
+    drawLobePlot(plotCurves_, incidence_, ImGui::GetContentRegionAvail().x);
+    for (size_t i = 0; i < plotCurves_.size(); ++i) {
+        if (i > 0) ImGui::SameLine();
+        ImGui::Image(reinterpret_cast<ImTextureID>(static_cast<intptr_t>(spheres_[i].id())), ImVec2(96, 96));
+    }
+}
+
+}  // namespace cg::view

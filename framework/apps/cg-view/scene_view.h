@@ -1,0 +1,63 @@
+#pragma once
+// One implementation of the contract (a course module and its shaders) as the viewer
+// draws it, on either path. The GL path keeps the last shaders that compiled: a
+// shader saved with an error is reported and the previous program keeps drawing.
+#include "cg/course.h"
+#include "cg/gl/renderer.h"
+#include "cg/raster/pipeline.h"
+#include "cg/runtime_config.h"
+#include "display.h"
+
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace cg::view {
+
+enum class RenderPath { GL, Software };
+const char* toString(RenderPath path);
+
+class Implementation {
+public:
+    // shaderDir: a folder searched before the module's own for student shader files
+    // (--shader-dir), or empty.
+    Implementation(const RuntimeConfig& config, const ModuleInfo& module, std::string shaderDir, int threads);
+
+    const std::string& name() const { return module_.name; }
+    // The module's C++ functions (the software path, the lobe plot); loaded on first
+    // use, throws cg::Error naming the library.
+    const CourseModule& course();
+    // The folders its shader files come from, for the hot-reload watch.
+    std::vector<std::string> shaderFolders() const;
+
+    // Draws the scene into `target` at width x height; returns the error to show over
+    // the view, or "" when there is none.
+    std::string draw(RenderPath path, const Scene& scene, RenderTarget& target, int width, int height);
+
+    // Shader files changed on disk: compiles them for `scene` in a fresh renderer and
+    // switches to it if they compile; otherwise keeps the old one and the error.
+    void shadersChanged(const Scene& scene);
+
+    // CG_TODOs still in the student shaders drawn so far.
+    std::vector<gl::GlslTodo> glslTodos() const;
+
+private:
+    gl::ShaderLibrary library() const;
+    std::string drawGl(const Scene& scene, RenderTarget& target, int width, int height);
+    std::string drawSoftware(const Scene& scene, RenderTarget& target, int width, int height);
+
+    const RuntimeConfig& config_;
+    ModuleInfo module_;
+    std::string shaderDir_;
+    int threads_;
+    std::unique_ptr<CourseModule> course_;
+    std::unique_ptr<raster::SoftwareRenderer> software_;
+    std::unique_ptr<gl::SceneRenderer> gl_;
+    std::string reloadError_;        // the last hot reload's compile error, until one succeeds
+    std::optional<Scene> lastGood_;  // the last scene gl_ drew without an error
+    std::string brokenKey_;          // programs of this key failed; not retried every frame
+    std::string brokenError_;
+};
+
+}  // namespace cg::view

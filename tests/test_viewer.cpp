@@ -126,13 +126,14 @@ TEST_CASE("cg-view side by side: GL and software with one camera", "[viewer]") {
     const std::string scene = sourcePath("meshes/scenes/a3_shading_modes.json");
     const std::string shot = dir + "/view.png";
     const cg::test::CommandResult r = view(quoted(scene) + " --impl " + implementation() +
-                                     " --compare path --no-ui --size 640x200 --frames 3 --screenshot " + quoted(shot));
+                                     " --compare path --no-ui --size 768x160 --frames 3 --screenshot " + quoted(shot));
     INFO(r.output);
     REQUIRE(r.exitCode == 0);
     const cg::Image window = cg::readPng(shot);
-    REQUIRE(window.width == 640);
-    requireSame(crop(window, 0, 320), offscreen(scene, "gl", 320, 200, dir + "/gl.png"), "left, GL");
-    requireSame(crop(window, 320, 320), offscreen(scene, "software", 320, 200, dir + "/sw.png"), "right, software");
+    // Each half has the scene's own size (384x160), so each shows the scene's framing.
+    REQUIRE(window.width == 768);
+    requireSame(crop(window, 0, 384), offscreen(scene, "gl", 384, 160, dir + "/gl.png"), "left, GL");
+    requireSame(crop(window, 384, 384), offscreen(scene, "software", 384, 160, dir + "/sw.png"), "right, software");
 }
 
 TEST_CASE("cg-view survives a shader that does not compile, naming file and line", "[viewer]") {

@@ -2,7 +2,7 @@ add_executable(cg-render cg-render/main.cpp)
 target_link_libraries(cg-render PRIVATE cg CLI11::CLI11)
 cg_warnings(cg-render)
 
-# cg-view, the live window (framework/apps/cg-view/README.md): GLFW and Dear ImGui, both
+# cg-view, the live window (README.md, "The viewer"): GLFW and Dear ImGui, both
 # Debian packages (libglfw3-dev, libimgui-dev). Debian ships ImGui's core as a library but
 # its platform and renderer backends only as example sources; they are compiled from
 # there, not copied into the tree. Without these packages the rest still builds.

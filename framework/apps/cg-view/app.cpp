@@ -4,6 +4,8 @@
 
 #include <GLFW/glfw3.h>
 #include <algorithm>
+#include <cmath>
+#include <glm/trigonometric.hpp>
 #include <csignal>
 #include <cstdio>
 #include <glad/gl.h>
@@ -158,8 +160,18 @@ void App::resetView() {
 }
 
 // Until the camera is dragged, exactly the scene's camera: the first frames match
-// cg-render's image of the scene to the last bit the driver allows.
-Camera App::camera() const { return cameraMoved_ ? orbitCamera(scene_.camera, orbit_) : scene_.camera; }
+// cg-render's image of the scene to the last bit the driver allows. A view narrower
+// than the scene's image (side by side, a tall window) widens the vertical field of
+// view, so that what the scene's author framed stays in view.
+Camera App::camera(float viewAspect) const {
+    Camera camera = cameraMoved_ ? orbitCamera(scene_.camera, orbit_) : scene_.camera;
+    const float sceneAspect = static_cast<float>(scene_.width) / static_cast<float>(scene_.height);
+    if (viewAspect < sceneAspect) {
+        const float halfWidth = std::tan(glm::radians(camera.fovY) * 0.5f) * sceneAspect;
+        camera.fovY = glm::degrees(2.0f * std::atan(halfWidth / viewAspect));
+    }
+    return camera;
+}
 
 void App::moveLight(float dx, float dy) {
     Light* light = movableLight(scene_);
@@ -237,10 +249,10 @@ void App::handleKeys() {
 // ---------------------------------------------------------------------------
 // Drawing
 
-std::vector<App::View> App::views() const {
+std::vector<App::View> App::views(int fbWidth, int fbHeight) const {
     auto* self = const_cast<App*>(this);  // implementations are made on first use
     Scene base = scene_;
-    base.camera = camera();
+    base.camera = camera(viewRect(0, compare_ == Compare::None ? 1 : 2, fbWidth, fbHeight).aspect());
     const std::string model = scene_.materials.empty() ? "" : toString(scene_.materials.front().model);
     std::vector<View> views;
     views.push_back({&self->implementation(impl_), path_, base, impl_ + " | " + toString(path_)});
@@ -356,10 +368,10 @@ int App::run() {
         window_.beginFrame();
         handleMouse();
         handleKeys();
-        std::vector<View> current = views();
-        reloadIfChanged(current);
         int fbWidth, fbHeight;
         window_.framebufferSize(fbWidth, fbHeight);
+        std::vector<View> current = views(fbWidth, fbHeight);
+        reloadIfChanged(current);
         drawViews(current, fbWidth, fbHeight);
         if (showUi_) drawPanel(fbWidth, fbHeight);
         drawOverlays(current);

@@ -61,7 +61,7 @@ private:
     void handleMouse();
     void handleKeys();
     void reloadIfChanged(const std::vector<View>& views);
-    std::vector<View> views() const;
+    std::vector<View> views(int fbWidth, int fbHeight) const;
     void drawViews(std::vector<View>& views, int fbWidth, int fbHeight);
     void drawPanel(int fbWidth, int fbHeight);  // panel.cpp
     void drawPlots();                           // panel.cpp
@@ -73,7 +73,7 @@ private:
     void setModel(ReflectionModel model);
     void setShading(ShadingMode mode);
     void resetView();
-    Camera camera() const;
+    Camera camera(float viewAspect) const;
     void moveLight(float dx, float dy);
     Rect viewRect(int side, int sides, int fbWidth, int fbHeight) const;
     int panelWidth(int fbWidth) const;

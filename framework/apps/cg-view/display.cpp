@@ -27,8 +27,10 @@ void RenderTarget::allocate(int width, int height) {
     height_ = height;
     glBindFramebuffer(GL_FRAMEBUFFER, framebuffer_);
     glBindTexture(GL_TEXTURE_2D, colour_);
-    // RGBA32F like cg::gl::Framebuffer, so the window matches cg-render's PNG.
-    glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA32F, width, height, 0, GL_RGBA, GL_FLOAT, nullptr);
+    // Half floats: linear radiance above 1 survives until the sRGB pass, at a fraction of
+    // RGBA32F's bandwidth on llvmpipe; 11 bits of mantissa still round to the same 8-bit
+    // sRGB values as cg-render's RGBA32F within the tests' tolerance.
+    glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA16F, width, height, 0, GL_RGBA, GL_FLOAT, nullptr);
     glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
     glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
     glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);

@@ -78,7 +78,7 @@ void drawLobePlot(const std::vector<LobeCurve>& curves, float incidenceDegrees, 
     char text[64];
     std::snprintf(text, sizeof text, "max f_r cos = %.3g", static_cast<double>(top));
     draw->AddText(ImVec2(origin.x + 4.0f, origin.y + 2.0f), IM_COL32(200, 200, 200, 255), text);
-    float y = origin.y + 2.0f;
+    float y = origin.y + 2.0f + ImGui::GetTextLineHeight();  // below the maximum
     for (const LobeCurve& c : curves) {
         const float w = ImGui::CalcTextSize(c.label.c_str()).x;
         draw->AddText(ImVec2(origin.x + width - w - 4.0f, y), c.colour, c.label.c_str());

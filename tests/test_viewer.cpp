@@ -183,3 +183,11 @@ TEST_CASE("cg-view hot reload: a broken save keeps the last good shader, a fixed
     const std::string status = waitFor(rc, "\n", 60);
     CHECK(status == "0\n");
 }
+
+TEST_CASE("cg-view names a missing scene file and exits non-zero, without a window", "[viewer]") {
+    // The scene is read before the window opens: no display needed for this message.
+    const cg::test::CommandResult r = run(quoted(program("cg-view")) + " /no/such/scene.json");
+    INFO(r.output);
+    CHECK(r.exitCode == 1);
+    CHECK(contains(r.output, "/no/such/scene.json"));
+}

@@ -6,17 +6,25 @@ target_link_libraries(cg_catch_main PUBLIC Catch2::Catch2)
 
 # Each test file is one executable; each of its TEST_CASEs is its own CTest test.
 # The tests find the build's programs and modules through CG_TEST_* definitions.
+# Optional: TIMEOUT <seconds> for each of its test cases (default 300).
 function(cg_add_catch_test name)
-  add_executable(${name} ${name}.cpp ${ARGN} $<TARGET_OBJECTS:cg_catch_main>)
+  cmake_parse_arguments(ARG "" "TIMEOUT" "" ${ARGN})
+  if(NOT ARG_TIMEOUT)
+    set(ARG_TIMEOUT 300)
+  endif()
+  add_executable(${name} ${name}.cpp ${ARG_UNPARSED_ARGUMENTS} $<TARGET_OBJECTS:cg_catch_main>)
   target_link_libraries(${name} PRIVATE cg Catch2::Catch2)
   target_compile_definitions(${name} PRIVATE
     CG_TEST_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
     CG_TEST_BINARY_DIR="${CMAKE_BINARY_DIR}"
     CG_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
   cg_warnings(${name})
+  # -w NoTests: a CTest test whose filter matches no test case fails instead of passing
+  # (a ';' in a test case's name splits it, as a CMake list, into names that match none).
   catch_discover_tests(${name}
     WORKING_DIRECTORY "${CMAKE_BINARY_DIR}"
-    PROPERTIES TIMEOUT 300)
+    EXTRA_ARGS -w NoTests
+    PROPERTIES TIMEOUT ${ARG_TIMEOUT})
 endfunction()
 
 cg_add_catch_test(test_image)
@@ -63,7 +71,7 @@ endif()
 cg_add_catch_test(test_raster)
 
 # Issue-5 areas, each in its own file (tests/cmake/*.cmake): bad inputs and fuzzing,
-# reports, the staff workflow, hostile submissions.
-foreach(_area bad_inputs reports staff hostile)
+# reports, the staff workflow, hostile submissions, the viewer.
+foreach(_area bad_inputs reports staff hostile viewer)
   include("${CMAKE_CURRENT_SOURCE_DIR}/cmake/${_area}.cmake" OPTIONAL)
 endforeach()

@@ -319,7 +319,7 @@ TEST_CASE("fuzz regression: a JSON number too large for a double is refused by f
                StartsWith("big.json:2:22: invalid JSON: a number too large for a double"));
 }
 
-TEST_CASE("fuzz regression: OBJ numbers that tinyobjloader misreads are refused by line; its 'vw' lines are ignored",
+TEST_CASE("fuzz regression: OBJ numbers that tinyobjloader misreads are refused by line, and its 'vw' lines are ignored",
           "[bad_inputs][fuzz]") {
     const std::string triangle = "v 0 0 0\nv 1 0 0\nv 0 1 0\n";
     // "0e400" is 0 to strtod and NaN to tinyobjloader (digits times 10^400).

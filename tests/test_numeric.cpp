@@ -41,7 +41,7 @@ void reflectionOracle(const float* in, float* out) {
 
 }  // namespace
 
-TEST_CASE("tolerances are relative with an absolute floor; NaN never passes", "[numeric]") {
+TEST_CASE("tolerances are relative with an absolute floor, and NaN never passes", "[numeric]") {
     const Tolerance t{1e-4, 1e-5};
     CHECK(withinTolerance(1.00009f, 1.0f, t));
     CHECK_FALSE(withinTolerance(1.0002f, 1.0f, t));

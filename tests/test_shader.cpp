@@ -33,7 +33,7 @@ cg::gl::ShaderLibrary library(const Tree& t) {
 
 }  // namespace
 
-TEST_CASE("student names resolve in the submission, then the stubs; others only in the framework", "[shader]") {
+TEST_CASE("student names resolve in the submission, then the stubs, others only in the framework", "[shader]") {
     const Tree t = makeTree("shader-resolve");
     const auto lib = library(t);
     CHECK(lib.resolve("brdf.glsl") == t.stub + "/brdf.glsl");  // the submission has none yet

@@ -102,3 +102,37 @@ TEST_CASE("image tolerances hold across llvmpipe's code paths and fail every see
     CHECK(worstPass < 1.0);
     CHECK(bestBug > 1.0);
 }
+
+TEST_CASE("the EGL backend passes every GL image test against references made with OSMesa, and without OSMesa auto takes EGL",
+          "[variations][egl]") {
+    const std::string only = "A1T5.lit_sphere.gl,A3.*.gl";
+    const Run osmesa = grade("solution", only, "", cg::test::tempDir("backend-osmesa"));
+    const Run egl = grade("solution", only, "CG_GL_BACKEND=egl", cg::test::tempDir("backend-egl"));
+    REQUIRE(osmesa.exitCode == 0);
+    REQUIRE(egl.exitCode == 0);
+    REQUIRE(egl.results["tests"].size() >= 9);
+    bool ranEgl = false;
+    double worst = 0.0;
+    for (const nlohmann::json& t : egl.results["tests"]) {
+        const std::string id = t["extra_data"]["id"];
+        INFO(id << ": " << t["output"].get<std::string>());
+        if (t["extra_data"]["result"] == "skipped") continue;  // no EGL device here
+        ranEgl = true;
+        CHECK(t["status"] == "passed");
+        CHECK_THAT(t["extra_data"]["metrics"]["renderer"].get<std::string>(), Catch::Matchers::EndsWith("(EGL)"));
+        worst = std::max(worst, ratio(t));
+    }
+    if (!ranEgl) {
+        WARN("skipped: no EGL device on this machine");
+        return;
+    }
+    std::cout << "EGL against OSMesa references: worst image test at " << worst
+              << " of its tolerance (1 = failing)" << std::endl;
+    // A Mesa without OSMesa (25.1 and later): auto falls back to EGL, and grades the same.
+    const Run fallback = grade("solution", "A1T5.lit_sphere.gl", "CG_OSMESA_LIBRARY=/nonexistent/libOSMesa.so.8",
+                               cg::test::tempDir("backend-fallback"));
+    REQUIRE(fallback.exitCode == 0);
+    const nlohmann::json& t = fallback.results["tests"][0];
+    CHECK(t["status"] == "passed");
+    CHECK_THAT(t["extra_data"]["metrics"]["renderer"].get<std::string>(), Catch::Matchers::EndsWith("(EGL)"));
+}

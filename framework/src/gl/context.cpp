@@ -46,7 +46,7 @@ std::string OffscreenContext::description() const {
         const GLubyte* s = glGetString(name);
         return s ? std::string(reinterpret_cast<const char*>(s)) : std::string("?");
     };
-    return text(GL_RENDERER) + " / " + text(GL_VERSION);
+    return text(GL_RENDERER) + " / " + text(GL_VERSION) + " (" + (backend() == Backend::EGL ? "EGL" : "OSMesa") + ")";
 }
 
 void OffscreenContext::loadGl(void* (*getProcAddress)(const char*), const char* backendName) {

@@ -4,6 +4,7 @@
 // without it (falling back to EGL).
 #include "cg/gl/context.h"
 
+#include <cstdlib>
 #include <dlfcn.h>
 
 #ifdef CG_WITH_OSMESA
@@ -26,8 +27,14 @@ const OSMesaFunctions& osmesa() {
     static const OSMesaFunctions functions = [] {
         OSMesaFunctions f;
         void* lib = nullptr;
-        for (const char* name : {"libOSMesa.so.8", "libOSMesa.so.6", "libOSMesa.so"}) {
-            if ((lib = dlopen(name, RTLD_NOW | RTLD_LOCAL))) break;
+        // $CG_OSMESA_LIBRARY names the library instead (one elsewhere; the tests name a
+        // missing one to act out a Mesa without OSMesa, 25.1 and later).
+        if (const char* env = std::getenv("CG_OSMESA_LIBRARY"); env && *env) {
+            lib = dlopen(env, RTLD_NOW | RTLD_LOCAL);
+        } else {
+            for (const char* name : {"libOSMesa.so.8", "libOSMesa.so.6", "libOSMesa.so"}) {
+                if ((lib = dlopen(name, RTLD_NOW | RTLD_LOCAL))) break;
+            }
         }
         if (!lib) return f;
         f.createContextAttribs =

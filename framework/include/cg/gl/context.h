@@ -31,7 +31,8 @@ public:
     virtual ~OffscreenContext() = default;
 
     virtual Backend backend() const = 0;
-    // GL_RENDERER and GL_VERSION, e.g. "llvmpipe (LLVM 15.0.6, 256 bits) / 4.5 (Core Profile) Mesa 22.3.6".
+    // GL_RENDERER and GL_VERSION, and the backend, e.g.
+    // "llvmpipe (LLVM 15.0.6, 256 bits) / 4.5 (Core Profile) Mesa 22.3.6 (OSMesa)".
     std::string description() const;
 
 protected:

@@ -8,7 +8,8 @@
 //   cg-grade bless                   make the references from solutions/ (staff)
 //
 // It exits 0 whenever grading ran, whatever the score, and non-zero only when it could
-// not grade, with the reason on stderr (DESIGN.md §4).
+// not grade, with the reason on stderr (DESIGN.md §4): 2. With --fail-if-lost, 1 when
+// a test lost points (for CI checks).
 #include "cg/error.h"
 #include "cg/runtime_config.h"
 #include "grading.h"
@@ -36,7 +37,7 @@ int main(int argc, char** argv) {
     std::string only, impl = "submission", resultsPath, junitPath, htmlDir, reportDir, rubricPath, backend = "auto";
     int jobs = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
     double timeoutScale = 1.0, memoryMiB = GradeOptions{}.memoryMiB;
-    bool list = false, noColour = false, noSandbox = false;
+    bool list = false, noColour = false, noSandbox = false, failIfLost = false;
     app.add_option("--only", only, "grade only these tests: comma-separated id prefixes or globs (A1, A1T2, *extreme)");
     app.add_option("--impl", impl, "the implementation: submission (this build's), solution, stubs, or a test module");
     app.add_option("--results", resultsPath, "also write Gradescope's results.json here");
@@ -48,6 +49,8 @@ int main(int argc, char** argv) {
     app.add_option("-j,--jobs", jobs, "tests run at once");
     app.add_option("--timeout-scale", timeoutScale, "multiply every time limit (slow machines, sanitizers)");
     app.add_option("--memory-mib", memoryMiB, "address space each test may use, in MiB (0: no limit)");
+    app.add_flag("--fail-if-lost", failIfLost,
+                 "exit 1 when a test loses points (CI checks; GitHub Classroom's command grader)");
     app.add_flag("--list", list, "list the tests and exit");
     app.add_flag("--no-colour,--no-color", noColour, "plain terminal output");
     app.add_flag("--no-sandbox", noSandbox, "run the workers without Landlock, namespaces or dropping to nobody (debugging)");
@@ -71,7 +74,9 @@ int main(int argc, char** argv) {
         options.reportDir = reportDir.empty() ? options.config.binaryDir + "/report" : reportDir;
         if (rubricPath.empty()) rubricPath = options.config.sourceDir + "/grader/rubric.json";
         if (!fs::exists(options.workerPath)) throw cg::Error(options.workerPath + ": missing; build the project first");
-        if (!fs::exists(options.module.library)) {
+        // --list needs only the rubric (run_autograder asks it for the points of a
+        // submission whose module did not compile).
+        if (!list && !fs::exists(options.module.library)) {
             throw cg::Error(options.module.library + ": the course module is not built; run cmake --build on this build");
         }
 
@@ -137,6 +142,11 @@ int main(int argc, char** argv) {
         std::printf("\nreport: %s/index.html (also results.json, junit.xml, images/)\n",
                     cg::displayPath(options.reportDir).c_str());
         if (!htmlDir.empty()) std::printf("html: %s/index.html\n", cg::displayPath(htmlDir).c_str());
+        if (failIfLost) {
+            for (const TestResult& r : results) {
+                if (r.status != Status::Passed) return 1;
+            }
+        }
         return 0;
     } catch (const cg::Error& e) {
         std::fprintf(stderr, "cg-grade: cannot grade: %s\n", e.what());

@@ -43,6 +43,14 @@ pkg_check_modules(OSMESA IMPORTED_TARGET osmesa)
 find_program(CG_GLAD_EXECUTABLE glad REQUIRED
   DOC "glad 2 (Debian: python3-glad), generates the GL loader at build time")
 
+# Sanitizers for every target (the asan preset: address,undefined). UBSan stops at the
+# first error, so a test that triggers one fails.
+set(CG_SANITIZE "" CACHE STRING "Sanitizers for every target, e.g. address,undefined")
+if(CG_SANITIZE)
+  add_compile_options(-fsanitize=${CG_SANITIZE} -fno-omit-frame-pointer -fno-sanitize-recover=all)
+  add_link_options(-fsanitize=${CG_SANITIZE})
+endif()
+
 include(CgWarnings)
 include(CgGlad)
 include(CgCourse)

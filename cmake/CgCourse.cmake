@@ -47,6 +47,12 @@ function(cg_add_course_module name dir)
     "${CMAKE_SOURCE_DIR}/framework/course/export.cpp"
     "${CMAKE_SOURCE_DIR}/framework/course/todo.cpp")
   target_link_libraries(${name} PRIVATE cg_contract)
+  # Deliberately broken code (seeded bugs, hostile and crashing test submissions: modules
+  # with OVERRIDES) is not instrumented under CG_SANITIZE: its null pointer must stay a
+  # SIGSEGV for the grader to report, not a sanitizer's report and exit 1.
+  if(CG_SANITIZE AND ARG_OVERRIDES)
+    target_compile_options(${name} PRIVATE -fno-sanitize=all)
+  endif()
   target_include_directories(${name} PRIVATE "${CMAKE_SOURCE_DIR}/framework/include")
   # Only cg_course_api() is visible: two modules (submission and solution) can be
   # loaded into one process without their symbols interposing each other.

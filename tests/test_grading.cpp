@@ -93,7 +93,8 @@ TEST_CASE("a hostile submission loses each test with its own reason, the rest st
     auto resultOf = [&](const std::string& id) { return g.byId.at(id)["extra_data"]["result"].get<std::string>(); };
     CHECK(resultOf("A1T1.reflection.random") == "crashed");
     CHECK(resultOf("A1T2.halfway.random") == "timed out");
-    CHECK_THAT(outputOf("A1T2.halfway.random"), Contains("timed out after 2 s"));
+    // 2 s, or 6 s in a sanitizer build (its limits are 3 times longer).
+    CHECK_THAT(outputOf("A1T2.halfway.random"), Catch::Matchers::Matches("(.|\n)*timed out after [26] s(.|\n)*"));
     CHECK_THAT(outputOf("A1T2.halfway.random"), Contains("while evaluating halfway at input #0"));
     CHECK(resultOf("A1T3.faceNormal.extreme") == "crashed");
     CHECK_THAT(outputOf("A1T3.faceNormal.extreme"), Contains("SIGABRT"));

@@ -9,7 +9,6 @@
 
 #include <catch2/catch.hpp>
 #include <filesystem>
-#include <regex>
 #include <set>
 
 using Catch::Matchers::Contains;
@@ -35,18 +34,28 @@ size_t count(const std::string& text, const std::string& what) {
     return n;
 }
 
-// The value of attribute `name` in the first element `<tag ...>` at or after `from`.
+// The value of attribute `name` of one element's start tag (`<img src="..." ...>`).
 std::string attribute(const std::string& element, const std::string& name) {
-    std::smatch m;
-    if (!std::regex_search(element, m, std::regex("\\b" + name + "=\"([^\"]*)\""))) return "";
-    return m[1];
+    for (size_t at = element.find(name + "=\""); at != std::string::npos; at = element.find(name + "=\"", at + 1)) {
+        const char before = at == 0 ? ' ' : element[at - 1];
+        if (before != ' ' && before != '\n' && before != '\t') continue;
+        const size_t start = at + name.size() + 2;
+        return element.substr(start, element.find('"', start) - start);
+    }
+    return "";
 }
 
-std::vector<std::string> elements(const std::string& xml, const std::string& tag) {
+// Every start tag `<tag ...>` of `text`. A plain scan: std::regex recurses per character
+// and overflows the stack on a report of a megabyte.
+std::vector<std::string> elements(const std::string& text, const std::string& tag) {
     std::vector<std::string> found;
-    const std::regex pattern("<" + tag + "\\b[^>]*>");
-    for (auto it = std::sregex_iterator(xml.begin(), xml.end(), pattern); it != std::sregex_iterator(); ++it) {
-        found.push_back(it->str());
+    const std::string open = "<" + tag;
+    for (size_t at = text.find(open); at != std::string::npos; at = text.find(open, at + 1)) {
+        const char next = at + open.size() < text.size() ? text[at + open.size()] : '>';
+        if (next != ' ' && next != '>' && next != '/' && next != '\n') continue;
+        const size_t end = text.find('>', at);
+        if (end == std::string::npos) break;
+        found.push_back(text.substr(at, end - at + 1));
     }
     return found;
 }

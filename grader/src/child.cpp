@@ -2,6 +2,7 @@
 
 #include "sandbox.h"
 
+#include <algorithm>
 #include <cerrno>
 #include <chrono>
 #include <csignal>
@@ -133,8 +134,16 @@ ChildResult runChild(const ChildSpec& spec) {
     std::vector<char*> argv;
     for (const std::string& a : spec.argv) argv.push_back(const_cast<char*>(a.c_str()));
     argv.push_back(nullptr);
+    // This process's environment, where spec.environment overrides a variable of the
+    // same name (getenv takes the first of two).
     std::vector<std::string> environment;
-    for (char** e = environ; *e; ++e) environment.emplace_back(*e);
+    auto nameOf = [](const std::string& e) { return e.substr(0, e.find('=')); };
+    for (char** e = environ; *e; ++e) {
+        const std::string name = nameOf(*e);
+        const bool overridden = std::any_of(spec.environment.begin(), spec.environment.end(),
+                                            [&](const std::string& o) { return nameOf(o) == name; });
+        if (!overridden) environment.emplace_back(*e);
+    }
     environment.insert(environment.end(), spec.environment.begin(), spec.environment.end());
     std::vector<char*> envp;
     for (const std::string& e : environment) envp.push_back(const_cast<char*>(e.c_str()));

@@ -2,6 +2,7 @@
 
 #include "cg/error.h"
 #include "kinds.h"
+#include "worker_client.h"
 #include "sandbox.h"
 
 #include "probes.h"
@@ -160,7 +161,7 @@ std::vector<TestResult> gradeTests(const std::vector<const RubricTest*>& tests, 
         double budget = kRetryBudgetSeconds;
         for (size_t i = 0; i < tests.size(); ++i) {
             if (results[i].status != Status::TimedOut) continue;
-            const double limit = tests[i]->timeoutSeconds * options.timeoutScale;
+            const double limit = timeLimit(*tests[i], options);
             if (limit > budget) {
                 results[i].details += "note: not run again alone: the reruns' time is spent\n";
                 continue;

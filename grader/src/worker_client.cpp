@@ -2,6 +2,7 @@
 
 #include "cg/error.h"
 
+#include <cstdlib>
 #include <csignal>
 #include <cstring>
 #include <set>
@@ -22,6 +23,11 @@ constexpr bool kAddressSanitizer = false;
 #endif
 }  // namespace
 
+double timeLimit(const RubricTest& test, const GradeOptions& options) {
+    // AddressSanitizer makes the worker about 2 to 3 times slower: its limits grow to match.
+    return test.timeoutSeconds * options.timeoutScale * (kAddressSanitizer ? 3.0 : 1.0);
+}
+
 WorkerRun runWorker(nlohmann::json request, std::string&& payload, const RubricTest& test,
                     const GradeOptions& options) {
     ChildSpec spec;
@@ -33,7 +39,7 @@ WorkerRun runWorker(nlohmann::json request, std::string&& payload, const RubricT
     spec.input += '\n';
     spec.input += payload;
     std::string().swap(payload);
-    spec.timeoutSeconds = test.timeoutSeconds * options.timeoutScale;
+    spec.timeoutSeconds = timeLimit(test, options);
     spec.limits.cpuSeconds = spec.timeoutSeconds * 4.0 + 5.0;  // llvmpipe renders on several threads
     spec.limits.processes = 256;  // a fork bomb stops there (the worker's threads count too)
     spec.limits.addressSpaceMiB = kAddressSanitizer ? 0 : options.memoryMiB;
@@ -41,6 +47,19 @@ WorkerRun runWorker(nlohmann::json request, std::string&& payload, const RubricT
     // and the rasterizer's threads on a many-core machine that alone would exceed the
     // limit. Two arenas cost nothing measurable here.
     spec.environment.push_back("MALLOC_ARENA_MAX=2");
+    if (kAddressSanitizer) {
+        // Under the sanitizer preset (no RLIMIT_AS: the shadow memory needs terabytes of
+        // address space): an allocation over the memory limit is refused by ASan's own
+        // allocator, and a stack overflow reaches the worker's own handler, so that the
+        // grader reports both as in a normal build; leaks are the worker's business, not
+        // the submission's (and LeakSanitizer cannot stop the world inside the sandbox).
+        const char* inherited = std::getenv("ASAN_OPTIONS");
+        spec.environment.push_back(std::string("ASAN_OPTIONS=") + (inherited ? inherited : "") +
+                                   ":detect_leaks=0:allocator_may_return_null=1:handle_segv=0:handle_sigbus=0" +
+                                   (options.memoryMiB > 0
+                                        ? ":max_allocation_size_mb=" + std::to_string(static_cast<long>(options.memoryMiB))
+                                        : std::string()));
+    }
     spec.sandbox = options.sandbox.get();
     // No shader cache: the worker may write nothing, and grading must not depend on one.
     spec.environment.push_back("MESA_SHADER_CACHE_DISABLE=true");
@@ -134,7 +153,7 @@ bool explainBrokenRun(const WorkerRun& run, const RubricTest& test, const GradeO
     }
     if (child.outcome == ChildResult::Outcome::TimedOut) {
         result.status = Status::TimedOut;
-        result.summary = child.describe(test.timeoutSeconds * options.timeoutScale) + where;
+        result.summary = child.describe(timeLimit(test, options)) + where;
         return true;
     }
     if (child.outcome == ChildResult::Outcome::Signaled) {
@@ -178,6 +197,14 @@ bool explainBrokenRun(const WorkerRun& run, const RubricTest& test, const GradeO
     }
     if (child.outcome == ChildResult::Outcome::Exited && child.exitCode != 0) {
         result.status = Status::Crashed;
+        // Under the sanitizer preset, AddressSanitizer's allocator refuses a huge
+        // allocation itself (max_allocation_size_mb) and exits 1.
+        if (kAddressSanitizer && (child.output.find("allocation-size-too-big") != std::string::npos ||
+                                  child.output.find("AddressSanitizer: out of memory") != std::string::npos ||
+                                  child.output.find("SUMMARY: AddressSanitizer: out-of-memory") != std::string::npos)) {
+            result.summary = "ran out of memory" + where + " (AddressSanitizer refused the allocation)";
+            return true;
+        }
         result.summary = child.describe(0) + " before finishing" + where + " (an exit() or abort in the submission?)";
         return true;
     }

@@ -33,6 +33,10 @@ struct WorkerRun {
     std::vector<std::vector<float>> outputs;  // per batch, outputWidth floats per input
 };
 
+// A test's time limit in seconds: the rubric's, times --timeout-scale, times 3 in a
+// sanitizer build.
+double timeLimit(const RubricTest& test, const GradeOptions& options);
+
 // Runs the worker with a JSON request line followed by a binary payload; the request
 // gets the payload's size, and `payload` is consumed.
 WorkerRun runWorker(nlohmann::json request, std::string&& payload, const RubricTest& test,

@@ -1,6 +1,7 @@
 #include "window.h"
 
 #include "cg/error.h"
+#include "cg/gl/context.h"
 
 #include <glad/gl.h>
 #include <GLFW/glfw3.h>
@@ -44,6 +45,7 @@ Window::Window(int width, int height, const std::string& title) {
         glfwTerminate();
         throw Error("the window's context does not offer OpenGL 3.3 core");
     }
+    cg::gl::pinLoadedLibraries();  // GLX's driver stays loaded until exit (cg/gl/context.h)
     // Frame times are measured, not capped: no wait for the vertical blank.
     glfwSwapInterval(0);
 

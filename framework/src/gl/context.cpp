@@ -1,5 +1,7 @@
 #include "cg/gl/context.h"
 
+#include <dlfcn.h>
+#include <link.h>
 #include <cstdlib>
 #include <glad/gl.h>
 
@@ -39,6 +41,17 @@ std::unique_ptr<OffscreenContext> OffscreenContext::create(Backend backend) {
         reasons += std::string("; EGL: ") + e.what();
     }
     throw NoHeadlessGL("no headless GL on this machine (" + reasons + ")");
+}
+
+void pinLoadedLibraries() {
+    dl_iterate_phdr(
+        [](dl_phdr_info* info, size_t, void*) {
+            if (info->dlpi_name && info->dlpi_name[0] == '/') {
+                dlopen(info->dlpi_name, RTLD_NOW | RTLD_NOLOAD | RTLD_NODELETE);
+            }
+            return 0;
+        },
+        nullptr);
 }
 
 std::string OffscreenContext::description() const {

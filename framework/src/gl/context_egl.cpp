@@ -72,6 +72,7 @@ public:
         if (!eglInitialize(display_, &major, &minor)) {
             throw NoHeadlessGL("eglInitialize failed (" + eglErrorName(eglGetError()) + ")");
         }
+        pinLoadedLibraries();  // context.h
         // Reload now that a display is known: that is when glad finds the display's
         // extensions and the 1.5 entry points.
         gladLoaderLoadEGL(display_);

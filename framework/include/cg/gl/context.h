@@ -40,6 +40,12 @@ protected:
     static void loadGl(void* (*getProcAddress)(const char*), const char* backendName);
 };
 
+// Keeps every shared library loaded so far loaded for good (dlopen with RTLD_NODELETE).
+// Called once a GL driver is up: eglTerminate or glfwTerminate would unload Mesa's
+// driver, and what it still holds at exit would have no code left to name it, which
+// LeakSanitizer can then neither attribute nor suppress (the asan preset).
+void pinLoadedLibraries();
+
 // Backends; each throws NoHeadlessGL with the reason when it cannot run here.
 std::unique_ptr<OffscreenContext> createOSMesaContext();
 std::unique_ptr<OffscreenContext> createEglContext();

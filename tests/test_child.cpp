@@ -2,10 +2,14 @@
 // grandchildren cost the child, never the parent; and the result channel's framing.
 #include "child.h"
 #include "protocol.h"
+#include "sandbox.h"
+#include "test_support.h"
 
 #include <catch2/catch.hpp>
 #include <chrono>
 #include <csignal>
+#include <filesystem>
+#include <unistd.h>
 
 using Catch::Matchers::Contains;
 using cg::grader::ChildResult;
@@ -95,4 +99,27 @@ TEST_CASE("responses decode only when whole", "[protocol]") {
     CHECK(crash.stopIndex == 17);
     CHECK(crash.stopStage == "evaluating");
     CHECK_FALSE(crash.complete);
+}
+
+TEST_CASE("as root, a tree that nobody cannot reach keeps the worker root, and the sandbox says why", "[sandbox]") {
+    if (geteuid() != 0) {
+        WARN("skipped: only root drops workers to nobody");
+        return;
+    }
+    namespace fs = std::filesystem;
+    const std::string base = cg::test::tempDir("sandbox-reach");
+    fs::create_directories(base + "/closed/inner");
+    fs::create_directories(base + "/open/inner");
+    fs::permissions(base + "/closed", fs::perms::owner_all, fs::perm_options::replace);
+    fs::permissions(base + "/open", fs::perms::owner_all | fs::perms::others_read | fs::perms::others_exec,
+                    fs::perm_options::replace);
+    // The test folder's own ancestors must be open for the "open" case to mean anything.
+    const cg::grader::Sandbox open(cg::grader::SandboxPolicy{{base + "/open/inner"}, {}});
+    const cg::grader::Sandbox closed(cg::grader::SandboxPolicy{{base + "/closed/inner"}, {}});
+    INFO(open.describe() << "\n" << closed.describe());
+    CHECK_FALSE(closed.dropsPrivileges());
+    CHECK_THAT(closed.describe(), Catch::Matchers::Contains("nobody cannot reach " + base + "/closed"));
+    if (open.dropsPrivileges()) CHECK_THAT(open.describe(), Catch::Matchers::Contains("runs as nobody"));
+    fs::permissions(base + "/closed", fs::perms::owner_all | fs::perms::others_read | fs::perms::others_exec,
+                    fs::perm_options::replace);
 }

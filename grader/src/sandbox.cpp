@@ -97,6 +97,26 @@ void idMap(char* out, unsigned id) {
     *p = '\0';
 }
 
+// The first folder on the way to `path` that another user cannot pass, or the path
+// itself when it cannot read it ("" when nobody can reach and read it). A clone in a
+// mktemp folder (mode 0700) is the usual case.
+std::string unreachableByOthers(const std::string& path) {
+    std::string prefix;
+    size_t at = 0;
+    while (at != std::string::npos) {
+        const size_t next = path.find('/', at + 1);
+        prefix = path.substr(0, next);
+        at = next;
+        if (prefix.empty()) continue;
+        struct stat st {};
+        if (stat(prefix.c_str(), &st) != 0) return "";  // missing: the worker will say so
+        const bool last = next == std::string::npos;
+        const mode_t need = S_ISDIR(st.st_mode) ? (last ? S_IROTH | S_IXOTH : S_IXOTH) : S_IROTH;
+        if ((st.st_mode & need) != need) return prefix;
+    }
+    return "";
+}
+
 }  // namespace
 
 int landlockAbiVersion() {
@@ -128,6 +148,17 @@ Sandbox::Sandbox(const SandboxPolicy& policy) {
         uid_ = nobody ? nobody->pw_uid : 65534;
         gid_ = nogroup ? nogroup->gr_gid : (nobody ? nobody->pw_gid : 65534);
         dropPrivileges_ = true;
+        // nobody must reach the worker, the module, the shaders and the scenes; where it
+        // cannot, the worker runs as root inside the other walls, and says why.
+        std::vector<std::string> paths = policy.readable;
+        paths.insert(paths.end(), policy.executable.begin(), policy.executable.end());
+        for (const std::string& path : paths) {
+            blockedFor_ = unreachableByOthers(path);
+            if (!blockedFor_.empty()) {
+                dropPrivileges_ = false;
+                break;
+            }
+        }
     }
     namespaces_ = userNamespacesWork();
 
@@ -171,6 +202,10 @@ std::string Sandbox::describe() const {
     }
     text += namespaces_ ? "; its own user, PID and network namespaces" : "; no user namespaces (shares PIDs and network)";
     if (dropPrivileges_) text += "; runs as nobody";
+    if (!blockedFor_.empty()) {
+        text += "; runs as root, not nobody: nobody cannot reach " + blockedFor_ +
+                " (give other users read and search permission on the tree, chmod o+rX, to add that wall)";
+    }
     return text;
 }
 

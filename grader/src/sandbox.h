@@ -61,6 +61,7 @@ private:
     int ruleset_ = -1;
     bool namespaces_ = false;
     bool dropPrivileges_ = false;
+    std::string blockedFor_;  // as root: the path nobody cannot reach, so no drop to nobody
     uid_t uid_ = 0;
     gid_t gid_ = 0;
 };

@@ -118,7 +118,14 @@ TEST_CASE("as root, a tree that nobody cannot reach keeps the worker root, and t
     const cg::grader::Sandbox closed(cg::grader::SandboxPolicy{{base + "/closed/inner"}, {}});
     INFO(open.describe() << "\n" << closed.describe());
     CHECK_FALSE(closed.dropsPrivileges());
-    CHECK_THAT(closed.describe(), Catch::Matchers::Contains("nobody cannot reach " + base + "/closed"));
+    // The first folder on the way that nobody cannot pass: base/closed, or an ancestor
+    // of it where the checkout itself is closed (a mktemp folder).
+    const std::string text = closed.describe();
+    const std::string key = "nobody cannot reach ";
+    REQUIRE(text.find(key) != std::string::npos);
+    const size_t from = text.find(key) + key.size();
+    const std::string blocked = text.substr(from, text.find(" (", from) - from);
+    CHECK_THAT(base + "/closed", Catch::Matchers::StartsWith(blocked));
     if (open.dropsPrivileges()) CHECK_THAT(open.describe(), Catch::Matchers::Contains("runs as nobody"));
     fs::permissions(base + "/closed", fs::perms::owner_all | fs::perms::others_read | fs::perms::others_exec,
                     fs::perm_options::replace);

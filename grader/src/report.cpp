@@ -178,12 +178,16 @@ void printSummary(std::FILE* out, const std::vector<TestResult>& results, double
         byAssignment[r.assignment].first += r.score;
         byAssignment[r.assignment].second += r.maxScore;
     }
+    // One column for the names, as wide as the longest ("A2-extension").
+    int width = 10;
+    for (const auto& [name, score] : byAssignment) width = std::max(width, static_cast<int>(name.size()));
     std::fprintf(out, "\nScore\n");
     for (const auto& [name, score] : byAssignment) {
-        std::fprintf(out, "  %-10s %6s / %s\n", name.c_str(), points(score.first).c_str(), points(score.second).c_str());
+        std::fprintf(out, "  %-*s %6s / %s\n", width, name.c_str(), points(score.first).c_str(),
+                     points(score.second).c_str());
     }
     const Totals t = totals(results);
-    std::fprintf(out, "  %-10s %6s / %s   (%zu of %zu tests passed, %.2f s)\n", "total", points(t.score).c_str(),
+    std::fprintf(out, "  %-*s %6s / %s   (%zu of %zu tests passed, %.2f s)\n", width, "total", points(t.score).c_str(),
                  points(t.maxScore).c_str(), t.passed, results.size(), seconds);
 }
 

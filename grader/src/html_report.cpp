@@ -1,4 +1,5 @@
 #include "html_report.h"
+#include "report.h"
 
 #include "cg/error.h"
 
@@ -62,33 +63,10 @@ std::string oneLine(const std::string& text, size_t limit) {
     return line.substr(0, cut) + "\xE2\x80\xA6";
 }
 
-std::string points(double value) {
-    char buffer[32];
-    if (std::fabs(value - std::round(value)) < 1e-9) {
-        std::snprintf(buffer, sizeof buffer, "%.0f", value);
-    } else {
-        std::snprintf(buffer, sizeof buffer, "%.2f", value);
-    }
-    return buffer;
-}
-
 std::string format(const char* pattern, double value) {
     char buffer[64];
     std::snprintf(buffer, sizeof buffer, pattern, value);
     return buffer;
-}
-
-const char* label(Status status) {
-    switch (status) {
-        case Status::Passed: return "PASS";
-        case Status::Failed: return "FAIL";
-        case Status::NotImplemented: return "TODO";
-        case Status::Crashed: return "CRASH";
-        case Status::TimedOut: return "TIME";
-        case Status::Skipped: return "SKIP";
-        case Status::Error: return "ERROR";
-    }
-    return "?";
 }
 
 const char* cssClass(Status status) {

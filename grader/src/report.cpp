@@ -15,29 +15,6 @@ namespace cg::grader {
 
 namespace {
 
-std::string points(double value) {
-    char buffer[32];
-    if (std::fabs(value - std::round(value)) < 1e-9) {
-        std::snprintf(buffer, sizeof buffer, "%.0f", value);
-    } else {
-        std::snprintf(buffer, sizeof buffer, "%.2f", value);
-    }
-    return buffer;
-}
-
-const char* label(Status status) {
-    switch (status) {
-        case Status::Passed: return "PASS";
-        case Status::Failed: return "FAIL";
-        case Status::NotImplemented: return "TODO";
-        case Status::Crashed: return "CRASH";
-        case Status::TimedOut: return "TIME";
-        case Status::Skipped: return "SKIP";
-        case Status::Error: return "ERROR";
-    }
-    return "?";
-}
-
 const char* colourOf(Status status) {
     switch (status) {
         case Status::Passed: return "\033[32m";
@@ -103,6 +80,29 @@ void writeFile(const std::string& path, const std::string& content) {
 }
 
 }  // namespace
+
+std::string points(double value) {
+    char buffer[32];
+    if (std::fabs(value - std::round(value)) < 1e-9) {
+        std::snprintf(buffer, sizeof buffer, "%.0f", value);
+    } else {
+        std::snprintf(buffer, sizeof buffer, "%.2f", value);
+    }
+    return buffer;
+}
+
+const char* label(Status status) {
+    switch (status) {
+        case Status::Passed: return "PASS";
+        case Status::Failed: return "FAIL";
+        case Status::NotImplemented: return "TODO";
+        case Status::Crashed: return "CRASH";
+        case Status::TimedOut: return "TIME";
+        case Status::Skipped: return "SKIP";
+        case Status::Error: return "ERROR";
+    }
+    return "?";
+}
 
 Totals totals(const std::vector<TestResult>& results) {
     Totals t;

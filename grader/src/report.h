@@ -8,6 +8,11 @@
 
 namespace cg::grader {
 
+// Points as a report shows them: "3", "0.50".
+std::string points(double value);
+// A result in one word: PASS, FAIL, TODO, CRASH, TIME, SKIP, ERROR.
+const char* label(Status status);
+
 struct Totals {
     double score = 0.0, maxScore = 0.0;
     size_t passed = 0, failed = 0;

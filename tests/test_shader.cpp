@@ -68,6 +68,32 @@ TEST_CASE("a missing include names the including file and line", "[shader]") {
     CHECK_THROWS_WITH(library(t).assemble("cg/bad.frag"), Contains("cg/bad.frag:2: cannot #include \"cg/nope.glsl\""));
 }
 
+TEST_CASE("a shader #include of an absolute path or one that climbs out with .. is refused, naming file and line",
+          "[shader]") {
+    const Tree t = makeTree("shader-escape");
+    // A file beside the search folders that no shader may read.
+    cg::test::writeText(t.root + "/secret.glsl", "const float SECRET = 1.0;\n");
+    const auto lib = library(t);
+    cg::test::writeText(t.framework + "/cg/abs.frag", "void f();\n#include \"" + t.root + "/secret.glsl\"\n");
+    const std::string abs = cg::test::errorOf([&] { lib.assemble("cg/abs.frag"); });
+    CHECK_THAT(abs, Contains("cg/abs.frag:2: cannot #include \"" + t.root + "/secret.glsl\""));
+    CHECK_THAT(abs, Contains("is an absolute path"));
+    CHECK_THAT(abs, Contains("relative to the shader folders"));
+    CHECK_THAT(abs, !Contains("SECRET"));
+    // A student's file (the stub here) climbing out of its folder: refused the same way.
+    cg::test::writeText(t.stub + "/brdf.glsl", "// mine\n\n#include \"../../secret.glsl\"\nfloat f() { return SECRET; }\n");
+    const std::string up = cg::test::errorOf([&] { lib.assemble("cg/main.frag"); });
+    CHECK_THAT(up, Contains("brdf.glsl:3: cannot #include \"../../secret.glsl\""));
+    CHECK_THAT(up, Contains("climbs out of the shader folders"));
+    CHECK_THAT(up, Contains("may not contain .."));
+    // Also hidden inside a name that starts in a search folder.
+    CHECK_THROWS_WITH(lib.resolve("cg/../../secret.glsl"), Contains("climbs out"));
+    // A link in a shader folder that leads out of it is refused too.
+    std::error_code ec;
+    std::filesystem::create_symlink(t.root + "/secret.glsl", t.framework + "/cg/link.glsl", ec);
+    if (!ec) CHECK_THROWS_WITH(lib.resolve("cg/link.glsl"), Contains("a link to a file outside the shader folders"));
+}
+
 TEST_CASE("CG_TODO markers are found in student files, outside comments", "[shader]") {
     const Tree t = makeTree("shader-todo");
     cg::gl::ShaderSource s = library(t).assemble("cg/main.frag");

@@ -7,6 +7,7 @@
 #include <glad/gl.h>
 #include <regex>
 #include <sstream>
+#include <system_error>
 
 namespace cg::gl {
 
@@ -154,19 +155,62 @@ ShaderLibrary ShaderLibrary::forModule(const RuntimeConfig& config, const Module
     return ShaderLibrary(module.shaderDirs, config.stubShaderDir(), config.frameworkShaderDir(), names);
 }
 
+namespace {
+
+// A shader name is relative to the search folders and stays inside them: "dir / name"
+// with an absolute name is that name alone, and ".." climbs out, so either would read
+// any file of the machine into a program whose compile errors are shown to the student.
+void checkName(const std::string& name) {
+    const fs::path p(name);
+    if (p.is_absolute() || p.has_root_directory() || p.has_root_name()) {
+        throw Error("\"" + name + "\" is an absolute path, which shader names may not be: name the file " +
+                    "relative to the shader folders (e.g. #include \"brdf.glsl\" or \"cg/common.glsl\")");
+    }
+    for (const fs::path& part : p) {
+        if (part == "..") {
+            throw Error("\"" + name + "\" climbs out of the shader folders: shader names may not contain .. " +
+                        "(name the file relative to the shader folders, e.g. #include \"brdf.glsl\")");
+        }
+    }
+}
+
+// Whether `path`, links resolved, is inside `dir`: a link in a shader folder must not
+// lead out of it either.
+bool inside(const fs::path& dir, const fs::path& path) {
+    std::error_code ec;
+    const fs::path base = fs::weakly_canonical(dir, ec);
+    if (ec) return false;
+    const fs::path real = fs::weakly_canonical(path, ec);
+    if (ec) return false;
+    const fs::path rel = real.lexically_relative(base);
+    return !rel.empty() && *rel.begin() != "..";
+}
+
+// The file `name` stands for in `dir`, if there is one and it stays inside.
+bool findIn(const std::string& dir, const std::string& name, std::string& found) {
+    const fs::path path = fs::path(dir) / name;
+    if (!fs::is_regular_file(path)) return false;
+    if (!inside(dir, path)) {
+        throw Error("\"" + name + "\" in " + dir + " is a link to a file outside the shader folders: " +
+                    "replace the link by the file itself");
+    }
+    found = path.string();
+    return true;
+}
+
+}  // namespace
+
 std::string ShaderLibrary::resolve(const std::string& name) const {
-    if (name.find("..") != std::string::npos) throw Error("\"" + name + "\": shader names may not contain ..");
+    checkName(name);
+    std::string found;
     if (isStudentFile(name)) {
         for (const std::string& dir : studentDirs_) {
-            const fs::path path = fs::path(dir) / name;
-            if (fs::is_regular_file(path)) return path.string();
+            if (findIn(dir, name, found)) return found;
         }
-        const fs::path stub = fs::path(stubDir_) / name;
-        if (fs::is_regular_file(stub)) return stub.string();
+        if (findIn(stubDir_, name, found)) return found;
         throw Error("the student shader \"" + name + "\" is in neither the submission nor assignments/shaders");
     }
-    const fs::path path = fs::path(frameworkDir_) / name;
-    if (fs::is_regular_file(path)) return path.string();
+    if (findIn(frameworkDir_, name, found)) return found;
     throw Error("no shader \"" + name + "\" in " + frameworkDir_ +
                 " (student files are only those listed in assignments/student-files.txt)");
 }

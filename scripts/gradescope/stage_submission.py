@@ -397,12 +397,11 @@ class Stager:
                     rel = os.path.relpath(z, submission)
                     if self.unpack(rel, os.path.join(unpacked, os.path.basename(z))):
                         self.note(f"Unpacked {shown(rel)}.")
+                # With nothing of use in the zips (a refused one, say), the loose files
+                # beside them still count.
                 u_root, u_by_name = self.survey(unpacked)
                 if u_root is not None or any(n in u_by_name for n in self.basenames):
                     base, root, by_name = unpacked, u_root, u_by_name
-                else:
-                    # Nothing of use in the zips: the loose files (if any) still count.
-                    pass
         if root is not None and root != base:
             self.note(f"Your files were found in the folder {shown(os.path.relpath(root, base))}/ of your submission.")
 

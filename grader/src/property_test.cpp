@@ -280,12 +280,83 @@ Verdict comparePairs(const Batch& a, const std::vector<float>& fa, const std::ve
     return verdict;
 }
 
-// Evaluates the batches; on a broken run fills the result and returns false.
+// --- no points without work -----------------------------------------------------------
+
+// A placeholder has most of these properties for free: 0 is finite, non-negative,
+// reciprocal and isotropic, and reflects no more than it receives. So a property counts
+// only for a function that answers: one that gives a single value (0, another constant)
+// at every input tried, ignoring NaN and Inf, or nothing but NaN and Inf, is trivial.
+// Every contract function depends on its material or its angles at the inputs tried
+// (random materials, and directions below the surface), so a correct one never gives
+// one value at all of them; where a test's own inputs cannot show that (Lambert is kd/π
+// at every direction above the surface, and the energy test fixes kd = 1), it adds
+// probeInputs() to the same request.
+struct Trivial {
+    std::string returns;  // "0", "(0.25, 0.25, 0.25)", "NaN", "0 or NaN"; "" when not trivial
+    bool finite = false;  // some value was finite
+    size_t tried = 0;     // inputs of the test's function
+};
+
+// Whether the function of `function` gives at most one finite value in `batches`.
+Trivial trivialAnswer(const std::vector<Batch>& batches, const std::vector<std::vector<float>>& outputs,
+                      const std::string& function) {
+    Trivial t;
+    const float* first = nullptr;
+    int width = 0;
+    bool nan = false, inf = false;
+    for (size_t b = 0; b < batches.size() && b < outputs.size(); ++b) {
+        if (batches[b].probe->function != function) continue;
+        const int w = batches[b].probe->outputWidth;
+        t.tried += batches[b].count();
+        for (size_t i = 0; i < batches[b].count(); ++i) {
+            const float* f = outputs[b].data() + i * static_cast<size_t>(w);
+            const bool hasNan = std::any_of(f, f + w, [](float x) { return std::isnan(x); });
+            const bool hasInf = std::any_of(f, f + w, [](float x) { return std::isinf(x); });
+            nan = nan || hasNan;
+            inf = inf || hasInf;
+            if (hasNan || hasInf) continue;
+            if (!first) {
+                first = f;
+                width = w;
+            } else if (!std::equal(f, f + w, first)) {
+                return Trivial{};
+            }
+        }
+    }
+    if (t.tried == 0) return t;
+    const std::string nonFinite = nan && inf ? "NaN or Inf" : nan ? "NaN" : inf ? "Inf" : "";
+    t.finite = first != nullptr;
+    if (!first) {
+        t.returns = nonFinite;
+        return t;
+    }
+    const bool zero = std::all_of(first, first + width, [](float x) { return x == 0.0f; });
+    t.returns = (zero ? std::string("0") : formatVector(first, width)) + (nonFinite.empty() ? "" : " or " + nonFinite);
+    return t;
+}
+
+// A few inputs that make any correct function of the contract vary: random ones (the
+// material's every parameter drawn) and the extreme cases (directions below the surface
+// among them).
+Batch probeInputs(const Probe& probe, uint64_t seed) {
+    Batch b;
+    b.probe = &probe;
+    Rng rng(seed);
+    for (const ProbeInput& in : probe.random(rng, 32)) b.add(in);
+    for (const ProbeInput& in : probe.extreme()) b.add(in);
+    return b;
+}
+
+// Evaluates the batches; on a broken run fills the result and returns false. `trivial`
+// gets trivialAnswer() of the test's function.
 bool run(const std::vector<Batch>& batches, const RubricTest& test, const GradeOptions& options, WorkerRun& out,
-         TestResult& result) {
-    if (evaluate(batches, test.language, test, options, out, result)) return true;
-    markNotImplemented(out.response, test, result);
-    return false;
+         TestResult& result, Trivial& trivial) {
+    if (!evaluate(batches, test.language, test, options, out, result)) {
+        markNotImplemented(out.response, test, result);
+        return false;
+    }
+    trivial = trivialAnswer(batches, out.outputs, test.function);
+    return true;
 }
 
 }  // namespace
@@ -295,6 +366,7 @@ void gradeProperty(const RubricTest& test, const GradeOptions& options, TestResu
     const std::string& property = test.property;
     Verdict verdict;
     WorkerRun worker;
+    Trivial trivial;
 
     if (property == "finite" || property == "nonnegative") {
         Batch b;
@@ -302,7 +374,7 @@ void gradeProperty(const RubricTest& test, const GradeOptions& options, TestResu
         for (const ProbeInput& in : stressInputs(probe)) b.add(in);
         Rng rng(test.seed);
         for (const ProbeInput& in : probe.random(rng, 1000)) b.add(in);
-        if (!run({b}, test, options, worker, result)) return;
+        if (!run({b}, test, options, worker, result, trivial)) return;
         const std::vector<float>& f = worker.outputs[0];
         const int w = probe.outputWidth;
         std::vector<size_t> bad;
@@ -350,7 +422,7 @@ void gradeProperty(const RubricTest& test, const GradeOptions& options, TestResu
                                       v = rotate(v);
                                   },
                                   test.seed + 1);
-        if (!run({a, b}, test, options, worker, result)) return;
+        if (!run({a, b}, test, options, worker, result, trivial)) return;
         verdict = comparePairs(a, worker.outputs[0], worker.outputs[1],
                                property == "reciprocity" ? "reciprocity f(l, v) = f(v, l)"
                                                          : "isotropy (f unchanged when l and v turn about n)");
@@ -358,7 +430,9 @@ void gradeProperty(const RubricTest& test, const GradeOptions& options, TestResu
         EnergyPlan plan = energyPlan(probe);
         std::vector<Batch> batches;
         batches.push_back(std::move(plan.batch));
-        if (!run(batches, test, options, worker, result)) return;
+        // Lambert is 1/π at every input of the plan: inputs where it must differ.
+        batches.push_back(probeInputs(probe, test.seed));
+        if (!run(batches, test, options, worker, result, trivial)) return;
         const std::vector<float>& f = worker.outputs[0];
         // Violated where rho exceeds 1 by more than its error estimate plus 2e-3 (float
         // BRDFs integrate to 1 + 3e-4 where the normalization makes it exactly 1).
@@ -428,7 +502,7 @@ void gradeProperty(const RubricTest& test, const GradeOptions& options, TestResu
             }
         }
         for (const Check& c : checks) b.add({{c.cosine, c.eta}, c.what});
-        if (!run({b}, test, options, worker, result)) return;
+        if (!run({b}, test, options, worker, result, trivial)) return;
         std::vector<std::string> failures;
         for (size_t i = 0; i < checks.size(); ++i) {
             const Check& c = checks[i];
@@ -463,7 +537,7 @@ void gradeProperty(const RubricTest& test, const GradeOptions& options, TestResu
                 d.add({{cosine, eta}, ""});
             }
         }
-        if (!run({c, d}, test, options, worker, result)) return;
+        if (!run({c, d}, test, options, worker, result, trivial)) return;
         size_t broken = 0;
         std::string first;
         for (size_t i = 0; i < d.count(); ++i) {
@@ -501,7 +575,7 @@ void gradeProperty(const RubricTest& test, const GradeOptions& options, TestResu
                 approx.add({{cosine, f0, f0, f0}, ""});
             }
         }
-        if (!run({exact, approx}, test, options, worker, result)) return;
+        if (!run({exact, approx}, test, options, worker, result, trivial)) return;
         bool finite = true;
         for (size_t e = 0; e < etas.size(); ++e) {
             double worst = 0.0, sum = 0.0;
@@ -539,6 +613,21 @@ void gradeProperty(const RubricTest& test, const GradeOptions& options, TestResu
                                        : "as the lecture teaches, " + verdict.summary;
     }
     result.details = verdict.details;
+    if (!trivial.returns.empty()) {
+        // No points for a property of a placeholder, whichever way the check went.
+        const char* why = !trivial.finite    ? "no property can be judged"
+                          : !pass            ? "a function that ignores its inputs shows nothing of its model"
+                          : test.expectHolds ? "the property holds trivially"
+                                             : "it breaks the property trivially, not as the lecture's model does";
+        // Not judged: the lecture's table of properties leaves the model out.
+        result.metrics.erase("holds");
+        result.metrics["trivial"] = trivial.returns;
+        result.status = Status::Failed;
+        result.summary = test.function + " returns " + trivial.returns + " at every input tried: " + why +
+                         "; implement the function first";
+        result.details = "at all " + std::to_string(trivial.tried) + " inputs of this test; what the check found: " +
+                         verdict.summary + "\n" + verdict.details;
+    }
     markNotImplemented(worker.response, test, result, true);
 }
 

@@ -16,6 +16,7 @@ add_library(cg_grader STATIC
   src/report.cpp
   src/rubric.cpp
   src/sandbox.cpp
+  src/text.cpp
   src/worker_client.cpp
 )
 target_include_directories(cg_grader PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/src")

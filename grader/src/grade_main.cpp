@@ -5,10 +5,12 @@
 //   cg-grade --results results.json  Gradescope's format (also --junit FILE)
 //   cg-grade --html DIR              the HTML report as DIR/index.html (the report folder
 //                                    always gets one too)
+//   cg-grade --staff-report DIR      also the full report for course staff: hidden tests
+//                                    with their details, images and worst inputs
 //   cg-grade bless                   make the references from solutions/ (staff)
 //
 // It exits 0 whenever grading ran, whatever the score, and non-zero only when it could
-// not grade, with the reason on stderr (DESIGN.md §4): 2. With --fail-if-lost, 1 when
+// not grade, with the reason on stderr: 2. With --fail-if-lost, 1 when
 // a test lost points (for CI checks).
 #include "cg/error.h"
 #include "cg/runtime_config.h"
@@ -19,22 +21,91 @@
 #include "sandbox.h"
 
 #include <CLI/CLI.hpp>
+#include <algorithm>
 #include <chrono>
 #include <csignal>
+#include <cerrno>
 #include <cstdio>
+#include <cstdlib>
+#include <cstring>
 #include <filesystem>
+#include <memory>
 #include <thread>
 #include <unistd.h>
 
 namespace fs = std::filesystem;
 using namespace cg::grader;
 
+namespace {
+
+// A private folder for the images of a grading whose hidden tests' images must not land
+// in the report folder, even for a moment; removed with everything in it.
+class StagingDir {
+public:
+    StagingDir() {
+        std::string pattern = (fs::temp_directory_path() / "cg-grade-XXXXXX").string();
+        if (!mkdtemp(pattern.data())) {
+            throw cg::Error(pattern + ": cannot make a temporary folder (" + std::strerror(errno) +
+                            "); set TMPDIR to a writable folder");
+        }
+        path_ = pattern;
+    }
+    ~StagingDir() {
+        std::error_code error;
+        fs::remove_all(path_, error);
+    }
+    StagingDir(const StagingDir&) = delete;
+    StagingDir& operator=(const StagingDir&) = delete;
+    const std::string& path() const { return path_; }
+
+private:
+    std::string path_;
+};
+
+// Whether folder `inner` is `outer` or lies inside it (neither needs to exist yet).
+bool within(const std::string& inner, const std::string& outer) {
+    std::error_code error;
+    const fs::path a = fs::weakly_canonical(fs::absolute(inner), error);
+    const fs::path b = fs::weakly_canonical(fs::absolute(outer), error);
+    auto i = a.begin();
+    for (auto o = b.begin(); o != b.end(); ++o, ++i) {
+        if (o->empty() && std::next(o) == b.end()) break;  // a trailing '/'
+        if (i == a.end() || *i != *o) return false;
+    }
+    return true;
+}
+
+// The images and plots of the tests students may see, from where the tests wrote them to
+// the student's report folder; those of hidden tests are not copied, and removed there
+// should an earlier grading have left them.
+void copyStudentFiles(const std::vector<TestResult>& results, const std::string& from, const std::string& to) {
+    for (const TestResult& r : results) {
+        for (const std::string& file : reportFiles(r)) {
+            const fs::path target = fs::path(to) / file;
+            std::error_code error;
+            if (isHidden(r)) {
+                fs::remove(target, error);
+                continue;
+            }
+            fs::create_directories(target.parent_path(), error);
+            fs::copy_file(fs::path(from) / file, target, fs::copy_options::overwrite_existing, error);
+            if (error) {
+                std::fprintf(stderr, "cg-grade: warning: %s: cannot copy it into the report folder (%s)\n",
+                             (fs::path(from) / file).string().c_str(), error.message().c_str());
+            }
+        }
+    }
+}
+
+}  // namespace
+
 int main(int argc, char** argv) {
     // A worker that dies while we write its stdin must not take the grader with it.
     std::signal(SIGPIPE, SIG_IGN);
 
     CLI::App app{"Grades an implementation of the assignments: every test in a child process, scored here."};
-    std::string only, impl = "submission", resultsPath, junitPath, htmlDir, reportDir, rubricPath, backend = "auto";
+    std::string only, impl = "submission", resultsPath, junitPath, htmlDir, reportDir, staffDir, rubricPath,
+        backend = "auto";
     int jobs = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
     double timeoutScale = 1.0, memoryMiB = GradeOptions{}.memoryMiB;
     bool list = false, noColour = false, noSandbox = false, failIfLost = false;
@@ -44,6 +115,10 @@ int main(int argc, char** argv) {
     app.add_option("--junit", junitPath, "also write JUnit XML here");
     app.add_option("--html", htmlDir, "also write the HTML report as DIR/index.html (self-contained: images embedded)");
     app.add_option("--report-dir", reportDir, "folder for results.json, junit.xml, index.html and the images (default <build>/report)");
+    app.add_option("--staff-report", staffDir,
+                   "also write the full report (results.json, junit.xml, index.html, images) to DIR, hidden tests' "
+                   "details included: for course staff, never for students (the other reports show a hidden test's "
+                   "name, score and status only)");
     app.add_option("--rubric", rubricPath, "the rubric (default grader/rubric.json)");
     app.add_option("--backend", backend, "headless GL: auto, osmesa, egl");
     app.add_option("-j,--jobs", jobs, "tests run at once");
@@ -112,36 +187,70 @@ int main(int argc, char** argv) {
             return failed ? 1 : 0;
         }
 
-        fs::create_directories(options.reportDir);
+        // Where the tests write their images: the report folder, unless a hidden test's
+        // would land there (its reference is the hidden answer): then the staff folder,
+        // or a private one.
+        const std::string studentDir = options.reportDir;
+        const bool anyHidden =
+            std::any_of(tests.begin(), tests.end(), [](const RubricTest* t) { return t->visibility == "hidden"; });
+        std::unique_ptr<StagingDir> staging;
+        if (!staffDir.empty()) {
+            if (within(staffDir, studentDir) || within(studentDir, staffDir) ||
+                (!htmlDir.empty() && (within(staffDir, htmlDir) || within(htmlDir, staffDir)))) {
+                throw cg::Error(staffDir + ": --staff-report needs a folder of its own, neither in nor around the "
+                                "report folder or the --html folder (students get those); pick another");
+            }
+            fs::create_directories(staffDir);
+            options.reportDir = staffDir;
+        } else if (anyHidden) {
+            staging = std::make_unique<StagingDir>();
+            options.reportDir = staging->path();
+        }
+        fs::create_directories(studentDir);
         std::printf("cg-grade: %zu tests of %s, %d at a time\n", tests.size(), cg::displayPath(options.module.dir).c_str(),
                     options.jobs);
         std::printf("sandbox: %s\n", options.sandbox ? options.sandbox->describe().c_str() : "off (--no-sandbox)");
         std::fflush(stdout);
         const std::vector<TestResult> results =
             gradeTests(tests, options, [&](const TestResult& r, size_t done, size_t total) {
-                std::printf("%s\n", progressLine(r, done, total, colour).c_str());
+                std::printf("%s\n", progressLine(forStudents(r), done, total, colour).c_str());
                 std::fflush(stdout);
             });
         const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-        printSummary(stdout, results, seconds, colour);
+        // Everything a student may read shows hidden tests by name, score and status only.
+        const std::vector<TestResult> shown = forStudents(results);
+        printSummary(stdout, shown, seconds, colour);
 
-        const std::string reportResults = options.reportDir + "/results.json";
-        writeGradescopeResults(reportResults, results, seconds);
-        writeJUnit(options.reportDir + "/junit.xml", results, seconds);
-        if (!resultsPath.empty()) writeGradescopeResults(resultsPath, results, seconds);
-        if (!junitPath.empty()) writeJUnit(junitPath, results, seconds);
-        // The HTML report embeds its images, so a copy elsewhere (--html) is as complete.
         HtmlReportInfo html;
         html.title = rubric.title;
         html.implementation = options.module.name + " (" + cg::displayPath(options.module.dir) + ")";
         html.sandbox = options.sandbox ? options.sandbox->describe() : "off (--no-sandbox)";
         html.seconds = seconds;
-        const std::string page = renderHtmlReport(results, html, options.reportDir);
-        writeHtmlFile(options.reportDir + "/index.html", page);
+        if (!staffDir.empty()) {
+            writeGradescopeResults(staffDir + "/results.json", results, seconds);
+            writeJUnit(staffDir + "/junit.xml", results, seconds);
+            HtmlReportInfo staffInfo = html;
+            staffInfo.title = (html.title.empty() ? std::string("Grading report") : html.title) +
+                              " (staff report: hidden tests in full)";
+            writeHtmlFile(staffDir + "/index.html", renderHtmlReport(results, staffInfo, staffDir));
+        }
+        if (options.reportDir != studentDir) copyStudentFiles(results, options.reportDir, studentDir);
+
+        writeGradescopeResults(studentDir + "/results.json", shown, seconds);
+        writeJUnit(studentDir + "/junit.xml", shown, seconds);
+        if (!resultsPath.empty()) writeGradescopeResults(resultsPath, shown, seconds);
+        if (!junitPath.empty()) writeJUnit(junitPath, shown, seconds);
+        // The HTML report embeds its images, so a copy elsewhere (--html) is as complete.
+        const std::string page = renderHtmlReport(shown, html, studentDir);
+        writeHtmlFile(studentDir + "/index.html", page);
         if (!htmlDir.empty()) writeHtmlFile((fs::path(htmlDir) / "index.html").string(), page);
         std::printf("\nreport: %s/index.html (also results.json, junit.xml, images/)\n",
-                    cg::displayPath(options.reportDir).c_str());
+                    cg::displayPath(studentDir).c_str());
         if (!htmlDir.empty()) std::printf("html: %s/index.html\n", cg::displayPath(htmlDir).c_str());
+        if (!staffDir.empty()) {
+            std::printf("staff report: %s/index.html (hidden tests in full: for course staff only)\n",
+                        cg::displayPath(staffDir).c_str());
+        }
         if (failIfLost) {
             for (const TestResult& r : results) {
                 if (r.status != Status::Passed) return 1;

@@ -1,5 +1,6 @@
 #include "html_report.h"
 #include "report.h"
+#include "text.h"
 
 #include "cg/error.h"
 
@@ -18,45 +19,12 @@ namespace cg::grader {
 
 namespace {
 
-const char* const kReplacement = "\xEF\xBF\xBD";  // U+FFFD
-
-// The length of the well-formed UTF-8 sequence that starts at text[i], or 0: no
-// overlong forms, no surrogates, nothing above U+10FFFF (RFC 3629).
-size_t utf8Length(const std::string& text, size_t i) {
-    const unsigned char c = static_cast<unsigned char>(text[i]);
-    if (c < 0x80) return 1;
-    size_t length;
-    uint32_t code, least;
-    if (c >= 0xC2 && c <= 0xDF) {
-        length = 2, code = c & 0x1Fu, least = 0x80;
-    } else if ((c & 0xF0) == 0xE0) {
-        length = 3, code = c & 0x0Fu, least = 0x800;
-    } else if (c >= 0xF0 && c <= 0xF4) {
-        length = 4, code = c & 0x07u, least = 0x10000;
-    } else {
-        return 0;
-    }
-    if (i + length > text.size()) return 0;
-    for (size_t k = 1; k < length; ++k) {
-        const unsigned char b = static_cast<unsigned char>(text[i + k]);
-        if ((b & 0xC0) != 0x80) return 0;
-        code = (code << 6) | (b & 0x3Fu);
-    }
-    if (code < least || code > 0x10FFFF || (code >= 0xD800 && code <= 0xDFFF)) return 0;
-    return length;
-}
-
 // At most `limit` bytes, cut where a character starts, with a note of what was left out.
-std::string truncated(const std::string& text, size_t limit, const char* where) {
-    if (text.size() <= limit) return text;
-    size_t cut = limit;
-    while (cut > 0 && (static_cast<unsigned char>(text[cut]) & 0xC0) == 0x80) --cut;
-    return text.substr(0, cut) + "\n[... " + std::to_string(text.size() - cut) + " more bytes " + where + "]";
-}
+std::string truncated(const std::string& text, size_t limit) { return capText(text, limit); }
 
 // The first line, at most `limit` bytes of it (cut where a character starts).
 std::string oneLine(const std::string& text, size_t limit) {
-    std::string line = text.substr(0, text.find('\n'));
+    const std::string line = validUtf8(std::string_view(text).substr(0, text.find('\n')));
     if (line.size() <= limit) return line;
     size_t cut = limit;
     while (cut > 0 && (static_cast<unsigned char>(line[cut]) & 0xC0) == 0x80) --cut;
@@ -306,7 +274,7 @@ std::string otherMetrics(const TestResult& r) {
         } else {
             text = value.dump();
         }
-        text = truncated(text, 2048, "left out");
+        text = truncated(text, 2048);
         const bool multiline = text.find('\n') != std::string::npos;
         rows += "<tr><td>" + htmlEscape(it == names.end() ? key : it->second) + "</td><td>" +
                 (multiline ? "<pre>" + htmlEscape(text) + "</pre>" : "<span class=\"mono\">" + htmlEscape(text) + "</span>") +
@@ -320,7 +288,7 @@ std::string testBody(const TestResult& r, Embedder& embed, const HtmlReportLimit
     if (!r.summary.empty()) html += "<div class=\"summary\">" + htmlEscape(r.summary) + "</div>";
     if (!r.details.empty()) {
         html += "<div class=\"label\">details</div><pre class=\"details\">" +
-                htmlEscape(truncated(r.details, limits.maxDetailBytes, "left out")) + "</pre>";
+                htmlEscape(truncated(r.details, limits.maxDetailBytes)) + "</pre>";
     }
     if (isImageTest(r)) {
         html += "<div class=\"images\">";
@@ -342,7 +310,7 @@ std::string testBody(const TestResult& r, Embedder& embed, const HtmlReportLimit
     if (!r.output.empty()) {
         html += std::string("<details class=\"output\"") + (failed ? " open" : "") + "><summary>what your code printed (" +
                 std::to_string(r.output.size()) + " bytes)</summary><pre class=\"output\">" +
-                htmlEscape(truncated(r.output, limits.maxOutputBytes, "not shown")) + "</pre></details>";
+                htmlEscape(truncated(r.output, limits.maxOutputBytes)) + "</pre></details>";
     }
     html += "<div class=\"note\">" + htmlEscape(r.id);
     if (!r.function.empty()) html += " &middot; tests <code>" + htmlEscape(r.function) + "</code>";
@@ -402,34 +370,25 @@ std::string htmlEscape(const std::string& text) {
     std::string out;
     out.reserve(text.size() + text.size() / 8);
     for (size_t i = 0; i < text.size();) {
-        const size_t length = utf8Length(text, i);
-        if (length == 0) {
-            out += kReplacement;
-            ++i;
-            continue;
-        }
-        if (length > 1) {
-            out.append(text, i, length);
-            i += length;
-            continue;
-        }
-        const char c = text[i++];
-        switch (c) {
+        const Utf8Char c = decodeUtf8(text, i);
+        switch (c.code) {
             case '&': out += "&amp;"; break;
             case '<': out += "&lt;"; break;
             case '>': out += "&gt;"; break;
             case '"': out += "&quot;"; break;
             case '\'': out += "&#39;"; break;
             case '\t':
-            case '\n': out += c; break;
+            case '\n': out += static_cast<char>(c.code); break;
             case '\r': break;  // a CRLF line ends once
             default:
-                if (static_cast<unsigned char>(c) < 0x20 || c == 0x7F) {
-                    out += kReplacement;
+                // Controls and noncharacters are parse errors in HTML: shown as U+FFFD.
+                if (!c.valid || c.code < 0x20 || (c.code >= 0x7F && c.code <= 0x9F) || c.code == 0xFFFE || c.code == 0xFFFF) {
+                    appendUtf8(out, 0xFFFD);
                 } else {
-                    out += c;
+                    out.append(text, i, c.length);
                 }
         }
+        i += c.length;
     }
     return out;
 }
@@ -459,8 +418,9 @@ std::string base64Encode(const std::string& bytes) {
     return out;
 }
 
-std::string renderHtmlReport(const std::vector<TestResult>& results, const HtmlReportInfo& info,
+std::string renderHtmlReport(const std::vector<TestResult>& graded, const HtmlReportInfo& info,
                              const std::string& reportDir, const HtmlReportLimits& limits) {
+    const std::vector<TestResult> results = bounded(graded);
     Embedder embed(reportDir, limits);
     std::vector<std::string> anchors;
     for (size_t i = 0; i < results.size(); ++i) anchors.push_back(anchorOf(results[i].id, i + 1));

@@ -7,6 +7,7 @@
 // Everything that comes from a test (names, summaries, details, what the submission
 // printed) is escaped: a submission that prints markup shows it as text.
 #include "result.h"
+#include "text.h"
 
 #include <ctime>
 #include <string>
@@ -24,14 +25,15 @@ struct HtmlReportInfo {
 
 // Limits that keep the file small enough to mail or upload (100 tests, a few MB).
 struct HtmlReportLimits {
-    size_t maxOutputBytes = 8 * 1024;        // of what one test printed
-    size_t maxDetailBytes = 16 * 1024;       // of one test's details
+    size_t maxOutputBytes = kMaxOutputBytes;  // of what one test printed
+    size_t maxDetailBytes = kMaxDetailBytes;  // of one test's details
     size_t maxImageBytes = 4 * 1024 * 1024;  // one embedded file
     size_t maxEmbeddedBytes = 24 * 1024 * 1024;  // all embedded files together (before base64)
 };
 
 // Text made safe for HTML element content and quoted attribute values: & < > " ' become
-// entities, invalid UTF-8 and control characters (but tab, newline, return) become U+FFFD.
+// entities, ill-formed UTF-8 (text.h), control characters (but tab and newline; a return
+// is dropped) and U+FFFE, U+FFFF become U+FFFD.
 std::string htmlEscape(const std::string& text);
 
 // RFC 4648 base64, with padding.

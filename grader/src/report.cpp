@@ -1,4 +1,5 @@
 #include "report.h"
+#include "text.h"
 
 #include "cg/error.h"
 
@@ -33,43 +34,10 @@ std::string explanation(const TestResult& r) {
     return text;
 }
 
-std::string xmlEscape(const std::string& text) {
-    std::string out;
-    for (unsigned char c : text) {
-        switch (c) {
-            case '<': out += "&lt;"; break;
-            case '>': out += "&gt;"; break;
-            case '&': out += "&amp;"; break;
-            case '"': out += "&quot;"; break;
-            case '\'': out += "&apos;"; break;
-            default:
-                // XML 1.0 allows no control characters but tab, newline and return.
-                if (c < 0x20 && c != '\t' && c != '\n' && c != '\r') {
-                    out += '?';
-                } else {
-                    out += static_cast<char>(c);
-                }
-        }
-    }
-    return out;
-}
-
-// Submissions print anything; JSON and XML need valid UTF-8.
-std::string validUtf8(const std::string& text) {
-    std::string out;
-    for (size_t i = 0; i < text.size();) {
-        const unsigned char c = static_cast<unsigned char>(text[i]);
-        size_t length = c < 0x80 ? 1 : (c >> 5) == 0x6 ? 2 : (c >> 4) == 0xE ? 3 : (c >> 3) == 0x1E ? 4 : 0;
-        bool ok = length > 0 && i + length <= text.size();
-        for (size_t k = 1; ok && k < length; ++k) ok = (static_cast<unsigned char>(text[i + k]) >> 6) == 0x2;
-        if (ok) {
-            out.append(text, i, length);
-            i += length;
-        } else {
-            out += '?';
-            ++i;
-        }
-    }
+std::vector<TestResult> eachOf(const std::vector<TestResult>& results, TestResult (*f)(const TestResult&)) {
+    std::vector<TestResult> out;
+    out.reserve(results.size());
+    for (const TestResult& r : results) out.push_back(f(r));
     return out;
 }
 
@@ -104,6 +72,52 @@ const char* label(Status status) {
     return "?";
 }
 
+TestResult bounded(const TestResult& result) {
+    TestResult r = result;
+    r.summary = capText(r.summary, kMaxSummaryBytes);
+    r.details = capText(r.details, kMaxDetailBytes);
+    r.output = capText(r.output, kMaxOutputBytes);
+    return r;
+}
+
+std::vector<TestResult> bounded(const std::vector<TestResult>& results) {
+    return eachOf(results, static_cast<TestResult (*)(const TestResult&)>(&bounded));
+}
+
+bool isHidden(const TestResult& result) { return result.visibility == "hidden"; }
+
+TestResult forStudents(const TestResult& r) {
+    if (!isHidden(r)) return r;
+    // What the rubric already tells a student (the name and the points), and whether it
+    // passed; no numbers, inputs, images, nor what the code printed (it may echo its
+    // inputs).
+    TestResult h = r;
+    h.summary = r.status == Status::Passed ? std::string() : std::string(toString(r.status)) + ": hidden test";
+    // Which CG_TODO is still there says where the student's own code stands, nothing
+    // about the test: kept, as the reason it got no points.
+    if (r.status == Status::NotImplemented) h.summary = r.summary;
+    h.details.clear();
+    h.output.clear();
+    h.renderImage.clear();
+    h.referenceImage.clear();
+    h.errorImage.clear();
+    h.plotImage.clear();
+    h.metrics = nlohmann::json::object();
+    return h;
+}
+
+std::vector<TestResult> forStudents(const std::vector<TestResult>& results) {
+    return eachOf(results, static_cast<TestResult (*)(const TestResult&)>(&forStudents));
+}
+
+std::vector<std::string> reportFiles(const TestResult& result) {
+    std::vector<std::string> files;
+    for (const std::string* f : {&result.renderImage, &result.referenceImage, &result.errorImage, &result.plotImage}) {
+        if (!f->empty()) files.push_back(*f);
+    }
+    return files;
+}
+
 Totals totals(const std::vector<TestResult>& results) {
     Totals t;
     for (const TestResult& r : results) {
@@ -124,11 +138,14 @@ std::string progressLine(const TestResult& r, size_t done, size_t total, bool co
                   colour ? colourOf(r.status) : "", label(r.status), colour ? "\033[0m" : "", r.id.c_str(),
                   points(r.score).c_str(), points(r.maxScore).c_str(), r.seconds * 1000.0);
     std::string text = line;
-    if (r.status != Status::Passed) text += "\n         " + r.summary;
+    // The summary on one line of its own, indented, its controls and newlines escaped: a
+    // submission's message can neither act on the terminal nor pass for a progress line.
+    if (r.status != Status::Passed) text += "\n         " + terminalText(capText(r.summary, kMaxSummaryBytes), true);
     return text;
 }
 
-void printSummary(std::FILE* out, const std::vector<TestResult>& results, double seconds, bool colour) {
+void printSummary(std::FILE* out, const std::vector<TestResult>& graded, double seconds, bool colour) {
+    const std::vector<TestResult> results = bounded(graded);
     bool header = false;
     for (const TestResult& r : results) {
         if (r.status == Status::Passed) continue;
@@ -137,16 +154,11 @@ void printSummary(std::FILE* out, const std::vector<TestResult>& results, double
             header = true;
         }
         std::fprintf(out, "\n%s%s%s %s (%s/%s): %s\n", colour ? colourOf(r.status) : "", label(r.status),
-                     colour ? "\033[0m" : "", r.id.c_str(), points(r.score).c_str(), points(r.maxScore).c_str(),
-                     r.name.c_str());
-        std::string text = explanation(r);
-        size_t start = 0;
-        while (start < text.size()) {
-            const size_t end = text.find('\n', start);
-            std::fprintf(out, "    %s\n", text.substr(start, end - start).c_str());
-            if (end == std::string::npos) break;
-            start = end + 1;
-        }
+                     colour ? "\033[0m" : "", terminalText(r.id, true).c_str(), points(r.score).c_str(),
+                     points(r.maxScore).c_str(), terminalText(r.name, true).c_str());
+        // Every line indented under its test, nothing in it that a terminal acts on.
+        const std::string text = explanation(r);
+        if (!text.empty()) std::fprintf(out, "    %s\n", terminalText(text, false, "    ").c_str());
     }
     // The lecture's table: which model has which property (holds / fails / not run).
     std::map<std::string, std::map<std::string, std::string>> properties;
@@ -191,7 +203,8 @@ void printSummary(std::FILE* out, const std::vector<TestResult>& results, double
                  points(t.maxScore).c_str(), t.passed, results.size(), seconds);
 }
 
-void writeGradescopeResults(const std::string& path, const std::vector<TestResult>& results, double seconds) {
+void writeGradescopeResults(const std::string& path, const std::vector<TestResult>& graded, double seconds) {
+    const std::vector<TestResult> results = bounded(graded);
     nlohmann::json tests = nlohmann::json::array();
     int number = 0;
     for (const TestResult& r : results) {
@@ -202,7 +215,7 @@ void writeGradescopeResults(const std::string& path, const std::vector<TestResul
             {"score", r.score},
             {"max_score", r.maxScore},
             {"status", r.status == Status::Passed ? "passed" : "failed"},
-            {"output", validUtf8(explanation(r))},
+            {"output", explanation(r)},
             {"output_format", "text"},
             {"tags", nlohmann::json::array({r.assignment})},
             {"visibility", r.visibility},
@@ -226,10 +239,13 @@ void writeGradescopeResults(const std::string& path, const std::vector<TestResul
         {"stdout_visibility", "hidden"},
         {"tests", tests},
     };
-    writeFile(path, document.dump(2) + "\n");
+    // The strings are valid UTF-8 already; the handler is there so that no byte can
+    // ever stop the report from being written.
+    writeFile(path, document.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) + "\n");
 }
 
-void writeJUnit(const std::string& path, const std::vector<TestResult>& results, double seconds) {
+void writeJUnit(const std::string& path, const std::vector<TestResult>& graded, double seconds) {
+    const std::vector<TestResult> results = bounded(graded);
     std::map<std::string, std::vector<const TestResult*>> suites;
     for (const TestResult& r : results) suites[r.assignment].push_back(&r);
     char host[256] = "localhost";
@@ -259,16 +275,16 @@ void writeJUnit(const std::string& path, const std::vector<TestResult>& results,
         }
         std::snprintf(line, sizeof line,
                       "  <testsuite name=\"%s\" tests=\"%zu\" failures=\"%zu\" errors=\"%zu\" skipped=\"%zu\" time=\"%.3f\" timestamp=\"%s\" hostname=\"%s\">\n",
-                      xmlEscape(name).c_str(), list.size(), f, e, s, time, stamp, xmlEscape(host).c_str());
+                      xmlText(name, true).c_str(), list.size(), f, e, s, time, stamp, xmlText(host, true).c_str());
         xml += line;
         for (const TestResult* r : list) {
             std::snprintf(line, sizeof line, "    <testcase name=\"%s\" classname=\"cg-grade.%s\" time=\"%.3f\">\n",
-                          xmlEscape(r->id).c_str(), xmlEscape(name).c_str(), r->seconds);
+                          xmlText(r->id, true).c_str(), xmlText(name, true).c_str(), r->seconds);
             xml += line;
             xml += "      <properties><property name=\"score\" value=\"" + points(r->score) +
                    "\"/><property name=\"max_score\" value=\"" + points(r->maxScore) + "\"/></properties>\n";
-            const std::string message = xmlEscape(validUtf8(r->summary));
-            const std::string body = xmlEscape(validUtf8(explanation(*r)));
+            const std::string message = xmlText(r->summary, true);
+            const std::string body = xmlText(explanation(*r));
             switch (r->status) {
                 case Status::Passed: break;
                 case Status::Skipped: xml += "      <skipped message=\"" + message + "\"/>\n"; break;
@@ -281,7 +297,7 @@ void writeJUnit(const std::string& path, const std::vector<TestResult>& results,
                     xml += "      <error message=\"" + message + "\" type=\"" + toString(r->status) + "\">" + body +
                            "</error>\n";
             }
-            if (!r->output.empty()) xml += "      <system-out>" + xmlEscape(validUtf8(r->output)) + "</system-out>\n";
+            if (!r->output.empty()) xml += "      <system-out>" + xmlText(r->output) + "</system-out>\n";
             xml += "    </testcase>\n";
         }
         xml += "  </testsuite>\n";

@@ -1,6 +1,7 @@
 #include "worker_client.h"
 
 #include "cg/error.h"
+#include "text.h"
 
 #include <cstdlib>
 #include <csignal>
@@ -80,13 +81,10 @@ nlohmann::json shaderConfig(const GradeOptions& options) {
             {"student_names", names}};
 }
 
-// The submission's output, trimmed, for the report (it may be megabytes).
+// The submission's output, trimmed, for the report (it may be megabytes, and any bytes).
 std::string trimmedOutput(const ChildResult& child) {
-    std::string text = child.output;
-    if (child.outputBytes > child.output.size()) {
-        text += "\n[... " + std::to_string(child.outputBytes - child.output.size()) + " more bytes not shown]";
-    }
-    return text;
+    const size_t unread = child.outputBytes > child.output.size() ? child.outputBytes - child.output.size() : 0;
+    return capText(child.output, kMaxOutputBytes, unread);
 }
 
 namespace {

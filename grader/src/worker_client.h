@@ -60,7 +60,8 @@ void markNotImplemented(const Response& response, const RubricTest& test, TestRe
 
 // Where the worker finds the shaders of the module under test.
 nlohmann::json shaderConfig(const GradeOptions& options);
-// What the submission printed, cut to a readable size.
+// What the submission printed, as valid UTF-8, cut to kMaxOutputBytes (text.h) with a
+// note of how much more it printed.
 std::string trimmedOutput(const ChildResult& child);
 
 }  // namespace cg::grader

@@ -6,3 +6,12 @@ if(CG_HAVE_SOLUTIONS)
   target_link_libraries(test_reports PRIVATE cg_grader)
   add_dependencies(test_reports cg-grade cg_course_solution cg_course_mutant_phong_exponent_on_nl)
 endif()
+
+# Every report channel bounded and clean, and hidden tests hidden
+# (tests/test_report_channels.cpp): the text cleaner's unit tests and gradings that
+# check the student's and the staff's report folders.
+if(CG_HAVE_SOLUTIONS)
+  cg_add_catch_test(test_report_channels)
+  target_link_libraries(test_report_channels PRIVATE cg_grader)
+  add_dependencies(test_report_channels cg-grade cg_course_solution cg_course_mutant_phong_exponent_on_nl)
+endif()

@@ -3,6 +3,12 @@
 // every other test of the run still passes and cg-grade writes its report. Each entry is
 // its own test case (registered from the JSON file when this program starts), so CTest
 // runs them in parallel and names the one that fails.
+//
+// Optional checks of an entry: "max_report_bytes" (results.json, junit.xml and index.html
+// each smaller), "valid_reports" (results.json parses, junit.xml is well-formed XML,
+// index.html is there, valid UTF-8, without <script>), "clean_terminal" (nothing in
+// cg-grade's terminal output a terminal acts on, and no line that passes for a progress
+// line but the grader's own).
 #include "grade_support.h"
 #include "test_support.h"
 
@@ -12,6 +18,7 @@
 #include <filesystem>
 #include <nlohmann/json.hpp>
 #include <set>
+#include <sstream>
 #include <thread>
 
 using Catch::Matchers::Contains;
@@ -33,6 +40,16 @@ const std::string& sandboxLine() {
     }();
     return line;
 }
+
+// Whether Python reads file `path` with `check` (sys.argv[1] is the path): an
+// independent reader of XML and UTF-8. `why` gets what it said.
+bool pythonReads(const std::string& check, const std::string& path, std::string& why) {
+    const cg::test::CommandResult r = cg::test::run("python3 -c '" + check + "' '" + path + "'");
+    why = r.output;
+    return r.exitCode == 0;
+}
+const char* const kXml = "import xml.dom.minidom,sys; xml.dom.minidom.parse(sys.argv[1])";
+const char* const kUtf8 = "import sys; open(sys.argv[1], \"rb\").read().decode(\"utf-8\")";  // strict
 
 bool machineHas(const std::string& wall) {
     const std::string& line = sandboxLine();
@@ -113,6 +130,7 @@ void runHostileCase() {
         const std::vector<std::string> allowed = e["result"];
         CHECK_THAT(allowed, Catch::Matchers::VectorContains(result));
         if (result != "passed") CHECK(t["score"].get<double>() == 0.0);
+        if (result == "passed") CHECK(t["score"].get<double>() == t["max_score"].get<double>());
         if (e.contains("says")) CHECK_THAT(t["output"].get<std::string>(), Contains(e["says"].get<std::string>()));
     }
     // Everything else is untouched by the hostile function.
@@ -123,7 +141,39 @@ void runHostileCase() {
         CHECK((result == "passed" || (result == "skipped" && !gl)));
     }
     if (c.contains("max_report_bytes")) {
-        CHECK(std::filesystem::file_size(g.reportDir + "/results.json") < c["max_report_bytes"].get<size_t>());
+        for (const char* file : {"/results.json", "/junit.xml", "/index.html"}) {
+            INFO(file << ": " << std::filesystem::file_size(g.reportDir + file) << " bytes");
+            CHECK(std::filesystem::file_size(g.reportDir + file) < c["max_report_bytes"].get<size_t>());
+        }
+    }
+    if (c.value("valid_reports", false)) {
+        // results.json parsed already (grade() reads it); the other two:
+        for (const auto& [check, file] : {std::pair{kXml, "/junit.xml"}, {kUtf8, "/index.html"}, {kUtf8, "/results.json"}}) {
+            std::string why;
+            const bool read = pythonReads(check, g.reportDir + file, why);
+            INFO(file << ": " << why);
+            CHECK(read);
+        }
+        const std::string html = cg::test::readText(g.reportDir + "/index.html");
+        CHECK_THAT(html, Contains("</html>"));
+        CHECK(html.find("<script") == std::string::npos);
+    }
+    if (c.value("clean_terminal", false)) {
+        CHECK(g.output.find('\x1b') == std::string::npos);
+        CHECK(g.output.find('\x07') == std::string::npos);
+        CHECK(g.output.find('\r') == std::string::npos);
+        CHECK(g.output.find("\xC2\x9B") == std::string::npos);  // C1 CSI
+        const std::string terminal = g.reportDir + "/terminal.txt";
+        cg::test::writeText(terminal, g.output);
+        std::string why;
+        const bool read = pythonReads(kUtf8, terminal, why);
+        INFO(why);
+        CHECK(read);
+        // One progress line per test, each where the grader writes it.
+        size_t progress = 0;
+        std::istringstream lines(g.output);
+        for (std::string line; std::getline(lines, line);) progress += line.rfind("[", 0) == 0 ? 1 : 0;
+        CHECK(progress == g.byId.size());
     }
     for (const std::string& path : forbidden) {
         INFO("the submission wrote " << path);

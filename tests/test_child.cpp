@@ -9,6 +9,7 @@
 #include <chrono>
 #include <csignal>
 #include <filesystem>
+#include <thread>
 #include <unistd.h>
 
 using Catch::Matchers::Contains;
@@ -40,6 +41,52 @@ TEST_CASE("a child that loops is stopped at its time limit", "[child]") {
     CHECK(r.outcome == ChildResult::Outcome::TimedOut);
     CHECK(seconds < 2.0);
     CHECK_THAT(r.describe(0.5), Contains("timed out after 0.5 s"));
+}
+
+namespace {
+ChildResult cpuLimited(const std::string& script, double cpuSeconds, double wallSeconds) {
+    cg::grader::ChildSpec spec;
+    spec.argv = {"/bin/sh", "-c", script};
+    spec.cpuLimitSeconds = cpuSeconds;
+    spec.timeoutSeconds = wallSeconds;
+    return cg::grader::runChild(spec);
+}
+double since(std::chrono::steady_clock::time_point start) {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+}  // namespace
+
+TEST_CASE("a CPU-time limit stops a loop and counts what the child started", "[child]") {
+    const auto start = std::chrono::steady_clock::now();
+    // Three busy processes: the child and two of its own children; their CPU time adds up.
+    const ChildResult r = cpuLimited("(while :; do :; done) & (while :; do :; done) & while :; do :; done", 0.6, 30.0);
+    const double seconds = since(start);
+    CHECK(r.outcome == ChildResult::Outcome::CpuLimit);
+    CHECK(r.cpuSeconds >= 0.6);
+    CHECK(r.cpuSeconds < 3.0);
+    // Far below the wall-clock backstop, loaded machine or not (its cores are shared by
+    // the three loops and whatever else runs).
+    CHECK(seconds < 15.0);
+    CHECK_THAT(r.describe(0.6), Contains("used more than its 0.6 s of CPU time"));
+}
+
+TEST_CASE("a child that sleeps is stopped by the wall clock and not charged CPU time", "[child]") {
+    const ChildResult r = cpuLimited("sleep 30", 5.0, 0.5);
+    CHECK(r.outcome == ChildResult::Outcome::TimedOut);
+    CHECK(r.cpuSeconds < 0.5);
+    CHECK_THAT(r.describe(0.5), Contains("did not finish within 0.5 s of wall-clock time"));
+}
+
+TEST_CASE("orphans of a CPU-limited child still count and die with it", "[child]") {
+    // The child starts a loop in a subshell and exits at once: the loop's parent is gone,
+    // and it is reparented to the child's tree (a subreaper), not lost to init.
+    const ChildResult r = cpuLimited("(sh -c 'while :; do :; done' &) ; sleep 30", 0.5, 20.0);
+    CHECK(r.outcome == ChildResult::Outcome::CpuLimit);
+}
+
+TEST_CASE("the CPU time of a process tree is read from /proc", "[child]") {
+    CHECK(cg::grader::treeCpuSeconds(getpid()) > 0.0);
+    CHECK(cg::grader::treeCpuSeconds(999999999) == 0.0);
 }
 
 TEST_CASE("exit statuses come through", "[child]") {
@@ -129,4 +176,68 @@ TEST_CASE("as root, a tree that nobody cannot reach keeps the worker root, and t
     if (open.dropsPrivileges()) CHECK_THAT(open.describe(), Catch::Matchers::Contains("runs as nobody"));
     fs::permissions(base + "/closed", fs::perms::owner_all | fs::perms::others_read | fs::perms::others_exec,
                     fs::perm_options::replace);
+}
+
+namespace {
+// A hog (forks sleepers until fork fails, then holds them) and an innocent child (forks
+// 20 short sleepers) started side by side under one sandbox, each limited to 64
+// processes: the innocent child must not notice the hog.
+void hogBesideInnocent(const cg::grader::Sandbox& sandbox) {
+    auto spec = [&](const std::string& script) {
+        cg::grader::ChildSpec s;
+        s.argv = {"/bin/sh", "-c", script};
+        s.timeoutSeconds = 30.0;
+        s.limits.processes = 64;
+        s.sandbox = &sandbox;
+        return s;
+    };
+    // The subshell dies at the first fork that fails ("Cannot fork"); its sleepers stay,
+    // holding the slots, while the hog waits.
+    const cg::grader::ChildSpec hog =
+        spec("( i=0; while [ $i -lt 1000 ]; do sleep 30 & i=$((i+1)); done; echo hog never limited ); "
+             "echo hog met its limit; sleep 4");
+    ChildResult hogResult;
+    std::thread hogThread([&] { hogResult = cg::grader::runChild(hog); });
+    std::this_thread::sleep_for(std::chrono::milliseconds(1500));  // it has filled its slots by now
+    const ChildResult innocent =
+        cg::grader::runChild(spec("for i in 1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20; do sleep 1 & done; wait; echo innocent ok"));
+    hogThread.join();
+    INFO("hog: " << hogResult.output << "\ninnocent: " << innocent.output << "\n" << sandbox.describe());
+    CHECK_THAT(innocent.output, Contains("innocent ok"));
+    CHECK_THAT(innocent.output, !Contains("fork"));
+    // The hog did meet its own limit (well under its 1000 tries).
+    CHECK_THAT(hogResult.output, Contains("hog met its limit"));
+    CHECK_THAT(hogResult.output, !Contains("hog never limited"));
+}
+}  // namespace
+
+TEST_CASE("a fork hog meets its own process limit and not its neighbour's (user namespace)", "[sandbox]") {
+    const cg::grader::Sandbox sandbox(cg::grader::SandboxPolicy{{"/bin", "/usr"}, {"/bin", "/usr"}});
+    if (sandbox.processWall() != cg::grader::Sandbox::ProcessWall::UserNamespace) {
+        WARN("skipped: this machine's sandbox has no per-namespace process count: " << sandbox.describe());
+        return;
+    }
+    hogBesideInnocent(sandbox);
+}
+
+TEST_CASE("a fork hog that stays root meets its own process limit in a pids cgroup", "[sandbox]") {
+    namespace fs = std::filesystem;
+    if (geteuid() != 0 || cg::grader::pidsCgroupBase().empty()) {
+        WARN("skipped: needs root and a pids cgroup it may make (as on this project's CI machines)");
+        return;
+    }
+    // A folder nobody cannot reach keeps the worker root, whom RLIMIT_NPROC does not bind.
+    const std::string closed = cg::test::tempDir("sandbox-cgroup") + "/closed";
+    fs::create_directories(closed);
+    fs::permissions(closed, fs::perms::owner_all, fs::perm_options::replace);
+    const cg::grader::Sandbox sandbox(cg::grader::SandboxPolicy{{closed, "/bin", "/usr"}, {"/bin", "/usr"}});
+    REQUIRE_FALSE(sandbox.dropsPrivileges());
+    REQUIRE(sandbox.processWall() == cg::grader::Sandbox::ProcessWall::Cgroup);
+    hogBesideInnocent(sandbox);
+    // Each child's cgroup is gone with it.
+    size_t left = 0;
+    for (const auto& entry : fs::directory_iterator(cg::grader::pidsCgroupBase())) {
+        left += entry.path().filename().string().rfind("cg-grade-" + std::to_string(getpid()) + "-", 0) == 0;
+    }
+    CHECK(left == 0);
 }

@@ -85,7 +85,7 @@ TEST_CASE("a segfault in one function costs only the tests that run it", "[gradi
 }
 
 TEST_CASE("a hostile submission loses each test with its own reason, the rest still graded", "[grading]") {
-    // Time limits cut to a fifth: the endless loop costs 2 s, not 10.
+    // Time limits cut to a fifth: the endless loop costs 2 s of CPU time, not 10.
     const Graded g = grade("hostile_a1", "hostile", "--timeout-scale 0.2 --only A1");
     INFO(g.output);
     REQUIRE(g.exitCode == 0);
@@ -94,7 +94,8 @@ TEST_CASE("a hostile submission loses each test with its own reason, the rest st
     CHECK(resultOf("A1T1.reflection.random") == "crashed");
     CHECK(resultOf("A1T2.halfway.random") == "timed out");
     // 2 s, or 6 s in a sanitizer build (its limits are 3 times longer).
-    CHECK_THAT(outputOf("A1T2.halfway.random"), Catch::Matchers::Matches("(.|\n)*timed out after [26] s(.|\n)*"));
+    CHECK_THAT(outputOf("A1T2.halfway.random"),
+               Catch::Matchers::Matches("(.|\n)*timed out: used more than its [26] s of CPU time(.|\n)*"));
     CHECK_THAT(outputOf("A1T2.halfway.random"), Contains("while evaluating halfway at input #0"));
     CHECK(resultOf("A1T3.faceNormal.extreme") == "crashed");
     CHECK_THAT(outputOf("A1T3.faceNormal.extreme"), Contains("SIGABRT"));

@@ -3,6 +3,7 @@
 // whatever the child does (crash, abort, loop, flood its output, exit early) it can
 // only cost its own test (DESIGN.md §4).
 #include <string>
+#include <sys/types.h>
 #include <vector>
 
 namespace cg::grader {
@@ -10,25 +11,33 @@ namespace cg::grader {
 class Sandbox;
 
 struct ResourceLimits {
-    double cpuSeconds = 30.0;         // RLIMIT_CPU
+    double cpuSeconds = 30.0;         // RLIMIT_CPU of each process: the kernel's backstop
     double addressSpaceMiB = 4096.0;  // RLIMIT_AS (llvmpipe reserves much more than it uses)
     double fileSizeMiB = 64.0;        // RLIMIT_FSIZE
-    int processes = 0;                // RLIMIT_NPROC, 0 = leave as is (it counts a user's processes)
+    // Processes and threads the child's whole tree may have at once, counted for this
+    // child alone (the sandbox's process wall, sandbox.h); 0 = no limit.
+    int processes = 0;
 };
 
 struct ChildSpec {
     std::vector<std::string> argv;  // argv[0] is the program's path
     std::string input;              // written to the child's stdin, which is then closed
-    double timeoutSeconds = 10.0;   // wall clock
+    // The time limit: CPU seconds of the child, all its threads and all its descendants,
+    // measured by this process while it runs (so a loaded machine does not shorten it).
+    // 0: none, and timeoutSeconds is the limit.
+    double cpuLimitSeconds = 0.0;
+    double timeoutSeconds = 10.0;   // wall clock: with a CPU limit, the backstop for a child that waits
     size_t maxResultBytes = 256u << 20;  // the result channel (fd 3)
     size_t maxOutputBytes = 16u << 10;   // stdout and stderr kept (the rest is counted)
     ResourceLimits limits;
     std::vector<std::string> environment;  // extra NAME=value entries
+    bool onlyThisEnvironment = false;      // `environment` alone, nothing of this process's
     const Sandbox* sandbox = nullptr;      // the walls around it (sandbox.h), or none
 };
 
 struct ChildResult {
-    enum class Outcome { Exited, Signaled, TimedOut, SpawnFailed };
+    // TimedOut: the wall-clock limit; CpuLimit: the CPU-time limit.
+    enum class Outcome { Exited, Signaled, TimedOut, CpuLimit, SpawnFailed };
     Outcome outcome = Outcome::SpawnFailed;
     int exitCode = -1;
     int signal = 0;
@@ -36,14 +45,21 @@ struct ChildResult {
     bool resultTruncated = false;
     std::string output;        // stdout and stderr interleaved, the first maxOutputBytes
     size_t outputBytes = 0;    // how much it printed in all
-    double seconds = 0.0;
+    double seconds = 0.0;     // wall clock
+    double cpuSeconds = 0.0;  // CPU time of the whole tree, as last measured
+    bool cpuLimited = false;  // whether a CPU-time limit applied (then the wall clock is a backstop)
     std::string spawnError;
 
-    // "crashed: SIGSEGV (segmentation fault)", "timed out after 10 s", "exited with status 3".
-    std::string describe(double timeoutSeconds) const;
+    // "crashed: SIGSEGV (segmentation fault)", "used more than its 10 s of CPU time",
+    // "exited with status 3". `limitSeconds`: the limit that applied to the outcome.
+    std::string describe(double limitSeconds) const;
 };
 
 ChildResult runChild(const ChildSpec& spec);
+
+// CPU seconds used so far by `root`, its threads and every descendant still alive (and
+// those they have waited for), read from /proc; 0 when it is gone.
+double treeCpuSeconds(pid_t root);
 
 // "SIGSEGV (segmentation fault)".
 std::string signalName(int signal);

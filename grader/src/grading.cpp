@@ -147,21 +147,29 @@ void noteFailedDependencies(const std::vector<const RubricTest*>& tests, std::ve
     }
 }
 
+int effectiveJobs(const GradeOptions& options) {
+    // Without a process count per worker, one test's fork bomb would starve the tests
+    // beside it: then they run one at a time (the sandbox line says so).
+    if (options.sandbox && !options.sandbox->separatesProcesses()) return 1;
+    return std::max(1, options.jobs);
+}
+
 std::vector<TestResult> gradeTests(const std::vector<const RubricTest*>& tests, const GradeOptions& options,
                                    const std::function<void(const TestResult&, size_t, size_t)>& progress) {
+    const int jobs = effectiveJobs(options);
     std::vector<TestResult> results = runPool<TestResult>(
-        tests, options.jobs, [&](const RubricTest& t) { return gradeOne(t, options); }, progress);
-    // A timeout is wall-clock time, and a test beside it (a fork bomb, a busy loop on
-    // every core) or a loaded machine can steal that time. Each test that timed out runs
-    // once more with nothing beside it, and only that run counts.
-    // The reruns are bounded (kRetryBudgetSeconds of time limits in all), so that a
-    // submission whose every test loops costs one pass, not two.
-    if (options.jobs > 1) {
+        tests, jobs, [&](const RubricTest& t) { return gradeOne(t, options); }, progress);
+    // The time limits are CPU time, which tests beside it cannot steal; the wall-clock
+    // backstop can be reached by an honest test on a machine loaded many times over.
+    // Each test stopped by the wall clock runs once more with nothing beside it, and only
+    // that run counts. The reruns are bounded (kRetryBudgetSeconds of wall limits in
+    // all), so that a submission whose every test sleeps costs one pass, not two.
+    if (jobs > 1) {
         constexpr double kRetryBudgetSeconds = 60.0;
         double budget = kRetryBudgetSeconds;
         for (size_t i = 0; i < tests.size(); ++i) {
-            if (results[i].status != Status::TimedOut) continue;
-            const double limit = timeLimit(*tests[i], options);
+            if (results[i].status != Status::TimedOut || !results[i].wallTimeout) continue;
+            const double limit = wallLimit(*tests[i], options);
             if (limit > budget) {
                 results[i].details += "note: not run again alone: the reruns' time is spent\n";
                 continue;
@@ -171,7 +179,7 @@ std::vector<TestResult> gradeTests(const std::vector<const RubricTest*>& tests, 
             if (again.status == Status::TimedOut) {
                 again.summary += " (also when run alone)";
             } else {
-                again.details += "note: it timed out while other tests ran beside it, and this is its run alone\n";
+                again.details += "note: it ran out of wall-clock time while other tests ran beside it, and this is its run alone\n";
             }
             results[i] = again;
             if (progress) progress(results[i], 0, tests.size());
@@ -183,7 +191,7 @@ std::vector<TestResult> gradeTests(const std::vector<const RubricTest*>& tests, 
 
 std::vector<BlessOutcome> blessTests(const std::vector<const RubricTest*>& tests, const GradeOptions& options) {
     return runPool<BlessOutcome>(
-        tests, options.jobs,
+        tests, effectiveJobs(options),
         [&](const RubricTest& test) {
             BlessOutcome outcome;
             try {

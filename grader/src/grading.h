@@ -32,10 +32,14 @@ struct GradeOptions {
 // module graded is built from it).
 struct SandboxPolicy sandboxPolicy(const GradeOptions& options, const std::vector<const RubricTest*>& tests);
 
+// How many tests run at once: options.jobs, or 1 where the sandbox cannot give each
+// worker a process count of its own.
+int effectiveJobs(const GradeOptions& options);
+
 // Grades the tests, `jobs` at a time; `progress` is called (from one thread at a
 // time) as each finishes. Results come back in the order of `tests`.
-// Each test that timed out runs once more alone (when jobs > 1, up to 60 s of time
-// limits in all); that run counts. Bound: the parallel pass plus at most 60 s.
+// Each test stopped by the wall-clock backstop runs once more alone (when jobs > 1, up
+// to 60 s of wall limits in all); that run counts. Bound: the parallel pass plus 60 s.
 std::vector<TestResult> gradeTests(const std::vector<const RubricTest*>& tests, const GradeOptions& options,
                                    const std::function<void(const TestResult&, size_t done, size_t total)>& progress);
 

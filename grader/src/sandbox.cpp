@@ -1,5 +1,6 @@
 #include "sandbox.h"
 
+#include <atomic>
 #include <cerrno>
 #include <csignal>
 #include <cstdint>
@@ -9,6 +10,7 @@
 #include <pwd.h>
 #include <sched.h>
 #include <sys/prctl.h>
+#include <sys/resource.h>
 #include <sys/stat.h>
 #include <sys/syscall.h>
 #include <sys/wait.h>
@@ -127,20 +129,106 @@ int landlockAbiVersion() {
     return abi;
 }
 
+namespace {
+
+// Whether unshare(flags) works, tried once in a throwaway child (an unshare in this
+// process would be permanent).
+bool unshareWorks(int flags) {
+    const pid_t pid = fork();
+    if (pid < 0) return false;
+    if (pid == 0) _exit(unshare(flags) == 0 ? 0 : 1);
+    int status = 0;
+    waitpid(pid, &status, 0);
+    return WIFEXITED(status) && WEXITSTATUS(status) == 0;
+}
+
+constexpr int kWorkerNamespaces = CLONE_NEWPID | CLONE_NEWNET | CLONE_NEWIPC;
+
+std::string readSmallFile(const std::string& path) {
+    std::string text;
+    const int fd = open(path.c_str(), O_RDONLY | O_CLOEXEC);
+    if (fd < 0) return text;
+    char buffer[4096];
+    for (ssize_t n; (n = read(fd, buffer, sizeof buffer)) > 0;) text.append(buffer, static_cast<size_t>(n));
+    close(fd);
+    return text;
+}
+
+}  // namespace
+
 bool userNamespacesWork() {
-    // Try it once, in a throwaway child (an unshare in this process would be permanent).
-    static const bool works = [] {
-        const pid_t pid = fork();
-        if (pid < 0) return false;
-        if (pid == 0) _exit(unshare(CLONE_NEWUSER | CLONE_NEWPID | CLONE_NEWNET) == 0 ? 0 : 1);
-        int status = 0;
-        waitpid(pid, &status, 0);
-        return WIFEXITED(status) && WEXITSTATUS(status) == 0;
-    }();
+    static const bool works = unshareWorks(CLONE_NEWUSER | kWorkerNamespaces);
     return works;
 }
 
-Sandbox::Sandbox(const SandboxPolicy& policy) {
+bool rootNamespacesWork() {
+    static const bool works = geteuid() == 0 && unshareWorks(kWorkerNamespaces);
+    return works;
+}
+
+std::string pidsCgroupBase() {
+    static const std::string base = [] {
+        // This process's cgroups ("N:pids:/path" for v1, "0::/path" for v2) and where
+        // each hierarchy is mounted (/proc/self/mountinfo: field 5 the mount point, the
+        // file system type and options after " - ").
+        const std::string cgroups = readSmallFile("/proc/self/cgroup");
+        const std::string mounts = readSmallFile("/proc/self/mountinfo");
+        std::vector<std::string> candidates;
+        size_t at = 0;
+        while (at < mounts.size()) {
+            const size_t end = std::min(mounts.find('\n', at), mounts.size());
+            const std::string line = mounts.substr(at, end - at);
+            at = end + 1;
+            const size_t dash = line.find(" - ");
+            if (dash == std::string::npos) continue;
+            std::vector<std::string> fields;
+            for (size_t p = 0, q; p < dash; p = q + 1) {
+                q = line.find(' ', p);
+                if (q == std::string::npos || q > dash) q = dash;
+                fields.push_back(line.substr(p, q - p));
+            }
+            if (fields.size() < 5) continue;
+            const std::string rest = line.substr(dash + 3);
+            const std::string mountPoint = fields[4];
+            auto ownPath = [&](const std::string& prefix) {
+                const size_t found = cgroups.find(prefix);
+                if (found == std::string::npos || (found > 0 && cgroups[found - 1] != '\n')) return std::string();
+                const size_t start = found + prefix.size();
+                return cgroups.substr(start, cgroups.find('\n', start) - start);
+            };
+            if (rest.rfind("cgroup ", 0) == 0 && (rest.find(",pids") != std::string::npos || rest.find(" pids") != std::string::npos)) {
+                for (size_t p = 0; p < cgroups.size();) {  // "N:pids:/path"
+                    const size_t e = std::min(cgroups.find('\n', p), cgroups.size());
+                    const std::string entry = cgroups.substr(p, e - p);
+                    p = e + 1;
+                    const size_t c1 = entry.find(':'), c2 = entry.find(':', c1 + 1);
+                    if (c1 == std::string::npos || c2 == std::string::npos) continue;
+                    if (entry.substr(c1 + 1, c2 - c1 - 1) == "pids") candidates.push_back(mountPoint + entry.substr(c2 + 1));
+                }
+            } else if (rest.rfind("cgroup2 ", 0) == 0) {
+                const std::string own = ownPath("0::");
+                const std::string base2 = mountPoint + (own == "/" ? "" : own);
+                if (readSmallFile(base2 + "/cgroup.subtree_control").find("pids") != std::string::npos) {
+                    candidates.push_back(base2);
+                }
+            }
+        }
+        // The first in which a group can be made and limited.
+        for (std::string candidate : candidates) {
+            while (candidate.size() > 1 && candidate.back() == '/') candidate.pop_back();
+            const std::string probe = candidate + "/cg-grade-probe-" + std::to_string(getpid());
+            if (mkdir(probe.c_str(), 0755) != 0) continue;
+            struct stat st {};
+            const bool limited = stat((probe + "/pids.max").c_str(), &st) == 0;
+            rmdir(probe.c_str());
+            if (limited) return candidate;
+        }
+        return std::string();
+    }();
+    return base;
+}
+
+Sandbox::Sandbox(const SandboxPolicy& policy) : readsText_(policy.readsText), writesText_(policy.writesText) {
     if (geteuid() == 0) {
         // Gradescope runs the autograder as root: the student's code must not be.
         const passwd* nobody = getpwnam("nobody");
@@ -160,7 +248,16 @@ Sandbox::Sandbox(const SandboxPolicy& policy) {
             }
         }
     }
-    namespaces_ = userNamespacesWork();
+    userNamespace_ = userNamespacesWork();
+    namespaces_ = userNamespace_ || rootNamespacesWork();
+    // The process wall: a user namespace of its own counts the worker's processes apart,
+    // except for root (whom RLIMIT_NPROC does not bind); else a pids cgroup per worker.
+    const bool workerIsRoot = geteuid() == 0 && !dropPrivileges_;
+    if (userNamespace_ && !workerIsRoot) {
+        processWall_ = ProcessWall::UserNamespace;
+    } else if (!(cgroupBase_ = pidsCgroupBase()).empty()) {
+        processWall_ = ProcessWall::Cgroup;
+    }
 
     const int abi = landlockAbiVersion();
     if (abi <= 0) return;
@@ -173,17 +270,21 @@ Sandbox::Sandbox(const SandboxPolicy& policy) {
     landlockAbi_ = abi;
     const uint64_t handled = attr.handledAccessFs;
     const uint64_t read = kFsReadFile | kFsReadDir;
-    // What any program needs: the system's libraries and configuration, /proc and /sys
-    // (llvmpipe reads the CPU's features there), and a few devices.
-    for (const char* system : {"/usr", "/lib", "/lib32", "/lib64", "/libx32", "/bin", "/sbin", "/etc", "/proc", "/sys"}) {
-        addPath(ruleset_, system, read | kFsExecute, handled);
+    if (policy.systemDefaults) {
+        // What any program needs: the system's libraries and configuration, /proc and
+        // /sys (llvmpipe reads the CPU's features there), and a few devices.
+        for (const char* system : {"/usr", "/lib", "/lib32", "/lib64", "/libx32", "/bin", "/sbin", "/etc", "/proc", "/sys"}) {
+            addPath(ruleset_, system, read | kFsExecute, handled);
+        }
+        for (const char* device : {"/dev/null", "/dev/zero", "/dev/full", "/dev/urandom", "/dev/random"}) {
+            addPath(ruleset_, device, read | kFsWriteFile, handled);
+        }
+        addPath(ruleset_, "/dev/dri", read | kFsWriteFile | kFsIoctlDev, handled);  // a GPU's render node for EGL
     }
-    for (const char* device : {"/dev/null", "/dev/zero", "/dev/full", "/dev/urandom", "/dev/random"}) {
-        addPath(ruleset_, device, read | kFsWriteFile, handled);
-    }
-    addPath(ruleset_, "/dev/dri", read | kFsWriteFile | kFsIoctlDev, handled);  // a GPU's render node for EGL
     for (const std::string& path : policy.readable) addPath(ruleset_, path, read, handled);
     for (const std::string& path : policy.executable) addPath(ruleset_, path, read | kFsExecute, handled);
+    const uint64_t write = kFsWriteFile | kFsMakeReg | kFsMakeDir | kFsRemoveFile | kFsRemoveDir | kFsTruncate;
+    for (const std::string& path : policy.writable) addPath(ruleset_, path, read | write, handled);
 }
 
 Sandbox::~Sandbox() {
@@ -193,14 +294,23 @@ Sandbox::~Sandbox() {
 std::string Sandbox::describe() const {
     std::string text;
     if (landlockAbi_ > 0) {
-        text += "Landlock (ABI " + std::to_string(landlockAbi_) + "): reads only its program, the module graded, the shaders and the scenes";
-        text += ", writes nothing";
+        text += "Landlock (ABI " + std::to_string(landlockAbi_) + "): reads only " + readsText_;
+        text += ", writes " + writesText_;
         if (landlockAbi_ >= 4) text += ", no TCP";
         if (landlockAbi_ >= 6) text += ", signals nothing outside";
     } else {
         text += "no Landlock on this kernel (the worker can read and write what the user can)";
     }
-    text += namespaces_ ? "; its own user, PID and network namespaces" : "; no user namespaces (shares PIDs and network)";
+    text += userNamespace_ ? "; its own user, PID, network and IPC namespaces"
+            : namespaces_  ? "; its own PID, network and IPC namespaces (no user namespaces here)"
+                           : "; no namespaces (shares PIDs, network and System V IPC)";
+    switch (processWall_) {
+        case ProcessWall::UserNamespace: text += "; a process count of its own"; break;
+        case ProcessWall::Cgroup: text += "; a process count of its own (a pids cgroup)"; break;
+        case ProcessWall::None:
+            text += "; no process count of its own here (no user namespace, no pids cgroup): tests run one at a time";
+            break;
+    }
     if (dropPrivileges_) text += "; runs as nobody";
     if (!blockedFor_.empty()) {
         text += "; runs as root, not nobody: nobody cannot reach " + blockedFor_ +
@@ -209,7 +319,40 @@ std::string Sandbox::describe() const {
     return text;
 }
 
-const char* Sandbox::enterInChild() const {
+std::string Sandbox::makeProcessGroup(int processes) const {
+    if (processWall_ != ProcessWall::Cgroup || processes <= 0) return "";
+    static std::atomic<unsigned> counter{0};
+    const std::string dir =
+        cgroupBase_ + "/cg-grade-" + std::to_string(getpid()) + "-" + std::to_string(counter.fetch_add(1));
+    if (mkdir(dir.c_str(), 0755) != 0 && errno != EEXIST) return "";
+    if (!writeFile((dir + "/pids.max").c_str(), std::to_string(processes).c_str())) {
+        rmdir(dir.c_str());
+        return "";
+    }
+    return dir + "/cgroup.procs";
+}
+
+void Sandbox::removeProcessGroup(const std::string& procsFile) const {
+    if (procsFile.empty()) return;
+    const std::string dir = procsFile.substr(0, procsFile.rfind('/'));
+    // Its processes were killed; the kernel may take a moment to let them go.
+    for (int attempt = 0; attempt < 50 && rmdir(dir.c_str()) != 0 && errno == EBUSY; ++attempt) {
+        usleep(10000);
+    }
+}
+
+const char* Sandbox::enterInChild(int processes, const char* processGroup) const {
+    // First, while still root: the cgroup (root's to write) and, without user
+    // namespaces, the namespaces (they need CAP_SYS_ADMIN).
+    if (processGroup && !writeFile(processGroup, "0")) return "joining its pids cgroup";
+    if (namespaces_ && !userNamespace_ && unshare(kWorkerNamespaces) != 0) {
+        return "unshare (PID, network and IPC namespaces)";
+    }
+    if (processWall_ == ProcessWall::None && processes > 0) {
+        // All there is: a limit on all of the user's processes.
+        struct rlimit limit{static_cast<rlim_t>(processes), static_cast<rlim_t>(processes)};
+        setrlimit(RLIMIT_NPROC, &limit);
+    }
     if (dropPrivileges_) {
         if (setgroups(0, nullptr) != 0) return "setgroups";
         if (setgid(gid_) != 0) return "setgid(nogroup)";
@@ -220,15 +363,24 @@ const char* Sandbox::enterInChild() const {
         prctl(PR_SET_PDEATHSIG, SIGKILL);
     }
     if (!namespaces_) return nullptr;
-    const uid_t uid = getuid();
-    const gid_t gid = getgid();
-    if (unshare(CLONE_NEWUSER | CLONE_NEWPID | CLONE_NEWNET) != 0) return "unshare (user, PID and network namespaces)";
-    char map[48];
-    writeFile("/proc/self/setgroups", "deny");
-    idMap(map, static_cast<unsigned>(uid));
-    if (!writeFile("/proc/self/uid_map", map)) return "writing uid_map";
-    idMap(map, static_cast<unsigned>(gid));
-    if (!writeFile("/proc/self/gid_map", map)) return "writing gid_map";
+    if (userNamespace_) {
+        const uid_t uid = getuid();
+        const gid_t gid = getgid();
+        if (unshare(CLONE_NEWUSER | kWorkerNamespaces) != 0) return "unshare (user, PID, network and IPC namespaces)";
+        char map[48];
+        writeFile("/proc/self/setgroups", "deny");
+        idMap(map, static_cast<unsigned>(uid));
+        if (!writeFile("/proc/self/uid_map", map)) return "writing uid_map";
+        idMap(map, static_cast<unsigned>(gid));
+        if (!writeFile("/proc/self/gid_map", map)) return "writing gid_map";
+        if (processWall_ == ProcessWall::UserNamespace && processes > 0) {
+            // Set now, inside the new user namespace: the kernel counts this namespace's
+            // processes against it, and the outer count against the limit this process
+            // had when it made the namespace (cg-grade's, untouched).
+            struct rlimit limit{static_cast<rlim_t>(processes), static_cast<rlim_t>(processes)};
+            if (setrlimit(RLIMIT_NPROC, &limit) != 0) return "setrlimit(RLIMIT_NPROC)";
+        }
+    }
     // This process (A) stays outside the new PID namespace; its next child (B) is the
     // namespace's process 1, and B's child (C) runs the worker. The worker must not be
     // process 1 itself: an init process ignores the signals it has no handler for, so

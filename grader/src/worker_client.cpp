@@ -7,6 +7,7 @@
 #include <csignal>
 #include <cstring>
 #include <set>
+#include <unistd.h>
 
 namespace cg::grader {
 
@@ -29,6 +30,10 @@ double timeLimit(const RubricTest& test, const GradeOptions& options) {
     return test.timeoutSeconds * options.timeoutScale * (kAddressSanitizer ? 3.0 : 1.0);
 }
 
+double wallLimit(const RubricTest& test, const GradeOptions& options) {
+    return timeLimit(test, options) * kWallPerCpu + kWallExtraSeconds;
+}
+
 WorkerRun runWorker(nlohmann::json request, std::string&& payload, const RubricTest& test,
                     const GradeOptions& options) {
     ChildSpec spec;
@@ -40,8 +45,13 @@ WorkerRun runWorker(nlohmann::json request, std::string&& payload, const RubricT
     spec.input += '\n';
     spec.input += payload;
     std::string().swap(payload);
-    spec.timeoutSeconds = timeLimit(test, options);
-    spec.limits.cpuSeconds = spec.timeoutSeconds * 4.0 + 5.0;  // llvmpipe renders on several threads
+    // The limit is CPU time, which a loaded machine does not shorten; the wall clock only
+    // stops a worker that waits.
+    spec.cpuLimitSeconds = timeLimit(test, options);
+    spec.timeoutSeconds = wallLimit(test, options);
+    // The kernel's own backstop, per process (it does not see children): past the limit
+    // measured here and its grace.
+    spec.limits.cpuSeconds = spec.cpuLimitSeconds * 1.5 + 2.0;
     spec.limits.processes = 256;  // a fork bomb stops there (the worker's threads count too)
     spec.limits.addressSpaceMiB = kAddressSanitizer ? 0 : options.memoryMiB;
     // One malloc arena per thread reserves 64 MiB of address space each: with llvmpipe's
@@ -65,7 +75,18 @@ WorkerRun runWorker(nlohmann::json request, std::string&& payload, const RubricT
     // No shader cache: the worker may write nothing, and grading must not depend on one.
     spec.environment.push_back("MESA_SHADER_CACHE_DISABLE=true");
     WorkerRun run;
-    run.child = runChild(spec);
+    // A worker whose sandbox could not be set up for want of a process slot (EAGAIN,
+    // errno 11: the machine is full, perhaps of another grading's fork bomb) never ran
+    // student code: it is tried again, and only then reported as the grader's failure.
+    for (int attempt = 0;; ++attempt) {
+        run.child = runChild(spec);
+        const bool eagain = run.child.outcome == ChildResult::Outcome::Exited && run.child.exitCode == 126 &&
+                            run.child.output.rfind("cg-grade: cannot set up the sandbox: ", 0) == 0 &&
+                            run.child.output.find("(errno 11)") != std::string::npos;
+        const bool forkFailed = run.child.outcome == ChildResult::Outcome::SpawnFailed;
+        if (!(eagain || forkFailed) || attempt == 5) break;
+        ::usleep(static_cast<useconds_t>(200000) << attempt);  // 0.2 s, 0.4 s, ... 6.2 s in all
+    }
     run.response = decodeResponse(run.child.result);
     return run;
 }
@@ -127,6 +148,7 @@ bool explainBrokenRun(const WorkerRun& run, const RubricTest& test, const GradeO
                       const std::vector<Batch>* batches, TestResult& result) {
     const ChildResult& child = run.child;
     const Response& response = run.response;
+    result.cpuSeconds += child.cpuSeconds;
     std::string where;
     if (response.stopped) {
         where = whereInBatches(batches, response.stopBatch, response.stopIndex);
@@ -138,20 +160,36 @@ bool explainBrokenRun(const WorkerRun& run, const RubricTest& test, const GradeO
     }
     if (child.outcome == ChildResult::Outcome::SpawnFailed) {
         result.status = Status::Error;
-        result.summary = "the grader could not start its worker: " + child.spawnError;
+        result.graderFault = true;
+        result.summary = "the grader could not start its worker: " + child.spawnError +
+                         " (the grading machine's fault, not the submission's: grade again)";
         return true;
     }
     if (child.outcome == ChildResult::Outcome::Exited && (child.exitCode == 126 || child.exitCode == 127) &&
         child.output.rfind("cg-grade: ", 0) == 0) {
         // The sandbox or the exec failed before any student code ran.
         result.status = Status::Error;
-        result.summary = "the grader could not start its worker: " + child.output.substr(10, child.output.find('\n') - 10);
+        result.graderFault = true;
+        std::string why = child.output.substr(10, child.output.find('\n') - 10);
+        const size_t errnoAt = why.find("(errno ");
+        if (errnoAt != std::string::npos) {
+            const int error = std::atoi(why.c_str() + errnoAt + 7);
+            why += ": " + std::string(std::strerror(error));
+        }
+        result.summary = "the grader could not start its worker: " + why +
+                         " (the grading machine's fault, not the submission's: grade again)";
         result.output.clear();
+        return true;
+    }
+    if (child.outcome == ChildResult::Outcome::CpuLimit) {
+        result.status = Status::TimedOut;
+        result.summary = child.describe(timeLimit(test, options)) + where;
         return true;
     }
     if (child.outcome == ChildResult::Outcome::TimedOut) {
         result.status = Status::TimedOut;
-        result.summary = child.describe(timeLimit(test, options)) + where;
+        result.wallTimeout = true;
+        result.summary = child.describe(wallLimit(test, options)) + where;
         return true;
     }
     if (child.outcome == ChildResult::Outcome::Signaled) {

@@ -33,9 +33,13 @@ struct WorkerRun {
     std::vector<std::vector<float>> outputs;  // per batch, outputWidth floats per input
 };
 
-// A test's time limit in seconds: the rubric's, times --timeout-scale, times 3 in a
-// sanitizer build.
+// A test's time limit: CPU seconds of its worker, all its threads and children; the
+// rubric's, times --timeout-scale, times 3 in a sanitizer build.
 double timeLimit(const RubricTest& test, const GradeOptions& options);
+// The wall-clock backstop for a worker that waits instead of computing (a sleep, a
+// blocking read): kWallPerCpu times the CPU limit, plus kWallExtraSeconds.
+constexpr double kWallPerCpu = 4.0, kWallExtraSeconds = 5.0;
+double wallLimit(const RubricTest& test, const GradeOptions& options);
 
 // Runs the worker with a JSON request line followed by a binary payload; the request
 // gets the payload's size, and `payload` is consumed.

@@ -65,7 +65,16 @@ add_subdirectory(grader)
 # The implementations of the contract, each a loadable module (cg-render,
 # cg-grade-worker and cg-view pick one at run time, so a staff build can hold
 # the submission and the solution side by side).
-cg_add_course_module(cg_course "${CG_SUBMISSION_DIR}")
+# A folder of the tree (assignments/, solutions/) is the course's own code; any other,
+# or one inside a build folder, is a submission, built in the compiler's cage.
+get_filename_component(_submission "${CG_SUBMISSION_DIR}" ABSOLUTE)
+file(RELATIVE_PATH _inside "${CMAKE_SOURCE_DIR}" "${_submission}")
+file(RELATIVE_PATH _in_build "${CMAKE_BINARY_DIR}" "${_submission}")
+if(_inside MATCHES "^\\.\\." OR IS_ABSOLUTE "${_inside}" OR NOT (_in_build MATCHES "^\\.\\." OR IS_ABSOLUTE "${_in_build}"))
+  cg_add_caged_course_module(cg_course "${_submission}")
+else()
+  cg_add_course_module(cg_course "${_submission}")
+endif()
 if(EXISTS "${CMAKE_SOURCE_DIR}/solutions")
   cg_add_course_module(cg_course_solution "${CMAKE_SOURCE_DIR}/solutions")
   set(CG_HAVE_SOLUTIONS TRUE)
@@ -73,25 +82,6 @@ else()
   set(CG_HAVE_SOLUTIONS FALSE)
 endif()
 cg_add_course_module(cg_course_stubs "${CMAKE_SOURCE_DIR}/assignments")
-
-# A class of submissions (scripts/grade-class.sh): each subfolder of CG_CLASS_DIR is
-# built as the module class_<name>, all against one build of the framework and grader.
-set(CG_CLASS_DIR "" CACHE PATH "A folder of submissions, one subfolder each (scripts/grade-class.sh)")
-if(CG_CLASS_DIR)
-  file(GLOB _class_entries LIST_DIRECTORIES true "${CG_CLASS_DIR}/*")
-  set(_class_targets "")
-  foreach(_entry IN LISTS _class_entries)
-    if(IS_DIRECTORY "${_entry}")
-      get_filename_component(_student "${_entry}" NAME)
-      string(MAKE_C_IDENTIFIER "${_student}" _id)
-      cg_add_course_module(cg_course_class_${_id} "${_entry}")
-      list(APPEND _class_targets cg_course_class_${_id})
-    endif()
-  endforeach()
-  list(LENGTH _class_targets _class_count)
-  message(STATUS "cg: class of ${_class_count} submissions from ${CG_CLASS_DIR}")
-  add_custom_target(cg_class_modules DEPENDS ${_class_targets})
-endif()
 
 if(CG_BUILD_BENCH)
   add_subdirectory(bench)

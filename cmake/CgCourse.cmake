@@ -25,6 +25,29 @@ target_link_libraries(cg_contract INTERFACE glm::glm)
 
 set_property(GLOBAL PROPERTY CG_COURSE_MODULES "")
 
+# The framework's glue in every module (the exported function table, the model
+# dispatch, the record of CG_TODOs), compiled once for all of them; the caged builds
+# of submissions (grader/src/build_main.cpp) link these same objects.
+function(_cg_add_glue name)
+  add_library(${name} OBJECT
+    "${CMAKE_SOURCE_DIR}/framework/course/dispatch.cpp"
+    "${CMAKE_SOURCE_DIR}/framework/course/export.cpp"
+    "${CMAKE_SOURCE_DIR}/framework/course/todo.cpp")
+  target_link_libraries(${name} PRIVATE cg_contract)
+  target_include_directories(${name} PRIVATE "${CMAKE_SOURCE_DIR}/framework/include")
+  set_target_properties(${name} PROPERTIES
+    CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON POSITION_INDEPENDENT_CODE ON)
+endfunction()
+_cg_add_glue(cg_course_glue)
+if(CG_SANITIZE)
+  # For the uninstrumented modules (below) and the caged builds.
+  _cg_add_glue(cg_course_glue_plain)
+  target_compile_options(cg_course_glue_plain PRIVATE -fno-sanitize=all)
+  set(CG_CAGE_GLUE cg_course_glue_plain)
+else()
+  set(CG_CAGE_GLUE cg_course_glue)
+endif()
+
 function(cg_add_course_module name dir)
   # Optional: OVERRIDES <dir>: files found there replace those of <dir> (seeded bugs
   # and hostile submissions in tests/ are small folders over solutions/).
@@ -42,10 +65,11 @@ function(cg_add_course_module name dir)
       list(APPEND _sources "${CMAKE_SOURCE_DIR}/assignments/${_file}")
     endif()
   endforeach()
-  add_library(${name} MODULE ${_sources}
-    "${CMAKE_SOURCE_DIR}/framework/course/dispatch.cpp"
-    "${CMAKE_SOURCE_DIR}/framework/course/export.cpp"
-    "${CMAKE_SOURCE_DIR}/framework/course/todo.cpp")
+  set(_glue cg_course_glue)
+  if(CG_SANITIZE AND ARG_OVERRIDES)
+    set(_glue cg_course_glue_plain)
+  endif()
+  add_library(${name} MODULE ${_sources} $<TARGET_OBJECTS:${_glue}>)
   target_link_libraries(${name} PRIVATE cg_contract)
   # Deliberately broken code (seeded bugs, hostile and crashing test submissions: modules
   # with OVERRIDES) is not instrumented under CG_SANITIZE: its null pointer must stay a
@@ -64,6 +88,32 @@ function(cg_add_course_module name dir)
   endif()
   set_property(GLOBAL APPEND PROPERTY CG_COURSE_MODULES
     "${name}|$<TARGET_FILE:${name}>|${dir}|${_shaders}")
+endfunction()
+
+# A submission from outside the tree (a staff build with -DCG_SUBMISSION_DIR=/path/to/alice):
+# its code is the student's, so it is built by cg-build-submission in its cage
+# (grader/src/build_main.cpp), never by this build's own compiler rules. The module and
+# the staged shaders land in <build>/caged/<name>/. A file that does not compile fails
+# the build with the compiler's messages.
+function(cg_add_caged_course_module name dir)
+  get_filename_component(dir "${dir}" ABSOLUTE)
+  set(_out "${CMAKE_BINARY_DIR}/caged/${name}")
+  file(STRINGS "${CMAKE_SOURCE_DIR}/assignments/student-files.txt" _lines)
+  set(_inputs "")
+  foreach(_line IN LISTS _lines)
+    string(STRIP "${_line}" _line)
+    if(NOT _line STREQUAL "" AND NOT _line MATCHES "^#" AND EXISTS "${dir}/${_line}")
+      list(APPEND _inputs "${dir}/${_line}")
+    endif()
+  endforeach()
+  add_custom_command(OUTPUT "${_out}/module.json"
+    COMMAND cg-build-submission --submission "${dir}" --out "${_out}" --name "${name}" --quiet
+    DEPENDS cg-build-submission ${CG_CAGE_GLUE} ${_inputs}
+    COMMENT "cg: building ${dir} in the compiler's cage"
+    VERBATIM)
+  add_custom_target(${name} ALL DEPENDS "${_out}/module.json")
+  set_property(GLOBAL APPEND PROPERTY CG_COURSE_MODULES
+    "${name}|${_out}/obj/libcg_course.so|${dir}|${_out}/src/shaders")
 endfunction()
 
 # <build>/cg-config.json tells the programs where the source tree and each module
@@ -88,7 +138,20 @@ function(cg_write_runtime_config)
     string(APPEND _json "${_sep}\n    \"${_name}\": {\"library\": \"${_file}\", \"dir\": \"${_dir}\", \"shader_dirs\": [${_shader_json}]}")
     set(_sep ",")
   endforeach()
-  string(APPEND _json "\n  }\n}\n")
+  string(APPEND _json "\n  },\n")
+  # How cg-build-submission compiles a submission in its cage: this build's compiler and
+  # flags for a module, and the glue objects to link.
+  string(TOUPPER "${CMAKE_BUILD_TYPE}" _type)
+  separate_arguments(_flags UNIX_COMMAND "${CMAKE_CXX_FLAGS} ${CMAKE_CXX_FLAGS_${_type}}")
+  list(PREPEND _flags -std=c++17 -fPIC -fvisibility=hidden -fvisibility-inlines-hidden)
+  set(_flag_json "")
+  set(_fsep "")
+  foreach(_f IN LISTS _flags)
+    string(APPEND _flag_json "${_fsep}\"${_f}\"")
+    set(_fsep ", ")
+  endforeach()
+  string(APPEND _json "  \"cage\": {\n    \"cxx\": \"${CMAKE_CXX_COMPILER}\",\n    \"flags\": [${_flag_json}],\n")
+  string(APPEND _json "    \"glue_objects\": [\"$<JOIN:$<TARGET_OBJECTS:${CG_CAGE_GLUE}>,\", \">\"]\n  }\n}\n")
   file(GENERATE OUTPUT "${CMAKE_BINARY_DIR}/cg-config.json" CONTENT "${_json}")
 endfunction()
 

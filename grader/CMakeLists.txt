@@ -16,6 +16,7 @@ add_library(cg_grader STATIC
   src/report.cpp
   src/rubric.cpp
   src/sandbox.cpp
+  src/stage.cpp
   src/text.cpp
   src/worker_client.cpp
 )
@@ -32,6 +33,13 @@ target_link_libraries(cg-grade-worker PRIVATE cg_grader)
 cg_warnings(cg-grade-worker)
 # cg-grade runs the worker; building one builds the other.
 add_dependencies(cg-grade cg-grade-worker)
+
+# Builds a submission's module in a cage (scripts/grade-class.sh, Gradescope's
+# run_autograder, a staff build with -DCG_SUBMISSION_DIR outside the tree).
+add_executable(cg-build-submission src/build_main.cpp)
+target_link_libraries(cg-build-submission PRIVATE cg_grader CLI11::CLI11)
+cg_warnings(cg-build-submission)
+add_dependencies(cg-build-submission ${CG_CAGE_GLUE})
 
 # The HTML report (grader/src/html_report.cpp), in its own file.
 include("${CMAKE_CURRENT_SOURCE_DIR}/html_report.cmake" OPTIONAL)

@@ -4,6 +4,8 @@
 #include "cg/json_util.h"
 
 #include <cstdlib>
+#include <deque>
+#include <mutex>
 #include <filesystem>
 #include <fstream>
 
@@ -59,7 +61,32 @@ RuntimeConfig RuntimeConfig::loadFile(const std::string& path) {
     return config;
 }
 
+namespace {
+// A module built outside CMake (cg-build-submission's folder, with its module.json).
+// Kept for the life of the program, so that references to it stay valid.
+const ModuleInfo& builtModule(const std::string& folder) {
+    static std::mutex mutex;
+    static std::deque<ModuleInfo> loaded;
+    const std::string path = (std::filesystem::path(folder) / "module.json").string();
+    const nlohmann::json document = json::parseFile(path);
+    const json::Node node(document, path);
+    ModuleInfo info;
+    info.name = node.get("name").string();
+    info.library = node.get("library").string();
+    info.dir = node.get("dir").string();
+    const json::Node dirs = node.get("shader_dirs");
+    for (size_t i = 0; i < dirs.size(); ++i) info.shaderDirs.push_back(dirs[i].string());
+    std::lock_guard<std::mutex> lock(mutex);
+    loaded.push_back(std::move(info));
+    return loaded.back();
+}
+bool isBuiltModuleFolder(const std::string& name) {
+    return name.find('/') != std::string::npos && std::filesystem::exists(std::filesystem::path(name) / "module.json");
+}
+}  // namespace
+
 bool RuntimeConfig::hasModule(const std::string& name) const {
+    if (isBuiltModuleFolder(name)) return true;
     for (const ModuleInfo& info : modules) {
         if (info.name == name || info.name == shortName(name)) return true;
     }
@@ -67,6 +94,7 @@ bool RuntimeConfig::hasModule(const std::string& name) const {
 }
 
 const ModuleInfo& RuntimeConfig::module(const std::string& name) const {
+    if (isBuiltModuleFolder(name)) return builtModule(name);
     for (const ModuleInfo& info : modules) {
         if (info.name == name || info.name == shortName(name)) return info;
     }

@@ -24,8 +24,9 @@ struct RuntimeConfig {
     static RuntimeConfig load();
     static RuntimeConfig loadFile(const std::string& path);
 
-    // By short name ("submission", "solution", "stubs", ...) or by CMake target name;
-    // throws cg::Error listing the known names.
+    // By short name ("submission", "solution", "stubs", ...) or by CMake target name,
+    // or the folder of a module built by cg-build-submission (a path with a '/': its
+    // module.json); throws cg::Error listing the known names.
     const ModuleInfo& module(const std::string& name) const;
     bool hasModule(const std::string& name) const;
 

@@ -9,12 +9,18 @@
 #   scripts/grade-class.sh SUBMISSIONS OUT --only A2    some tests only
 #
 # OUT/<student>/ gets that student's report (results.json, junit.xml, index.html,
-# images/); OUT/scores.csv one line per student (score, max, tests passed, status);
+# images/, files.json: where each file came from); OUT/scores.csv one line per student (score, max, tests passed, status);
 # OUT/build.log the build's output. A submission that does not compile scores 0 with
 # status "compile error" and its compiler messages in OUT/<student>/compile-errors.txt;
 # the others are graded regardless. Build time and grading time are printed apart.
 #
 # Each job grades with one test at a time (cg-grade -j 1), so N jobs use N cores.
+# Each submission is compiled by cg-build-submission in its own cage (it reads only its
+# own staged files, the contract's headers and the system's toolchain, under a CPU, wall
+# and memory limit): no submission can #include a classmate's files or the grader's, and
+# one that does not compile, or stops the compiler with a limit, costs only itself.
+# What only staff may see (the grader's terminal log, the hidden tests' details and
+# reference images) goes to OUT/.staff/<student>/, never into OUT/<student>/.
 # On Gradescope or GitHub Classroom the engine runs one job per submission itself
 # (scripts/gradescope/, .github/workflows/classroom.yml); this is the same locally.
 set -euo pipefail
@@ -44,43 +50,61 @@ for d in "$submissions"/*/; do
 done
 [[ ${#students[@]} -gt 0 ]] || { echo "grade-class: no submission folders in $submissions" >&2; exit 1; }
 now() { date +%s.%N; }
-# The module's name, as CMake's string(MAKE_C_IDENTIFIER) makes it from the folder's.
-id_of() { python3 -c 'import re,sys; s=re.sub(r"[^A-Za-z0-9_]", "_", sys.argv[1]); print("_" + s if s[:1].isdigit() else s)' "$1"; }
+# A folder name for each student's build, as CMake's string(MAKE_C_IDENTIFIER) would make it.
+id_of() {
+  local s="${1//[^A-Za-z0-9_]/_}"
+  [[ "$s" =~ ^[0-9] ]] && s="_$s"
+  printf '%s\n' "$s"
+}
 
-# 1. Build: the framework and grader once, then every submission's module (-k 0: one
-# that does not compile stops nothing else).
+# 1. Build: the framework and the grader once (the submissions are built in step 2,
+# each in its cage).
 build_start="$(now)"
 echo "grade-class: ${#students[@]} submissions from $submissions; building in $build"
-cmake -S "$repo" -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=Release -DCG_CLASS_DIR="$submissions" \
+cmake -S "$repo" -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=Release \
   -DBUILD_TESTING=OFF -DCG_BUILD_BENCH=OFF -DCG_BUILD_VIEWER=OFF >"$out/build.log" 2>&1 ||
   { tail -30 "$out/build.log" >&2; echo "grade-class: configure failed; see $out/build.log" >&2; exit 1; }
-cmake --build "$build" --target cg-grade cg-grade-worker >>"$out/build.log" 2>&1 ||
+cmake --build "$build" --target cg-grade cg-grade-worker cg-build-submission >>"$out/build.log" 2>&1 ||
   { tail -30 "$out/build.log" >&2; echo "grade-class: the grader does not build; see $out/build.log" >&2; exit 1; }
 grader_seconds="$(python3 -c "print(round($(now) - $build_start, 1))")"
-modules_start="$(now)"
-# A module from an earlier run must not stand in for one that no longer compiles.
-for s in "${students[@]}"; do rm -f "$build/lib/libcg_course_class_$(id_of "$s").so"; done
-cmake --build "$build" --target cg_class_modules -- -k 0 >>"$out/build.log" 2>&1 || true
-modules_seconds="$(python3 -c "print(round($(now) - $modules_start, 1))")"
+staff="$out/.staff"
+mkdir -p "$staff"
+chmod 700 "$staff"
 
-# 2. Grade: one job per submission.
+# 2. Build and grade: one job per submission.
 grade_start="$(now)"
-export build out only
+export build out only staff submissions repo
 grade_one() {
-  local student="$1" id dir
+  local student="$1" id dir modules
   id="$(id_of "$student")"
   dir="$out/$student"
-  rm -rf "$dir"
-  mkdir -p "$dir"
-  if [[ ! -f "$build/lib/libcg_course_class_$id.so" ]]; then
-    # The compiler's messages for this module alone (fails fast: the rest is built).
-    cmake --build "$build" --target "cg_course_class_$id" >"$dir/compile-errors.txt" 2>&1 || true
-    echo "$student,0,,0,compile error" >"$dir/score.csv"
+  modules="$build/class/$id"
+  rm -rf "$dir" "$staff/$student"
+  mkdir -p "$dir" "$staff/$student"
+  local status=0
+  # Found and staged as on Gradescope (stage_submission.py: the assignments/ layout, also
+  # in a subfolder or a zip; links and special files refused), then built in its cage.
+  rm -rf "$modules.stage" "$modules.stage.unzipped"
+  mkdir -p "$(dirname "$modules")"
+  if ! timeout -k 10 300 python3 "$repo/scripts/gradescope/stage_submission.py" "$submissions/$student" "$repo" \
+      "$modules.stage" "$dir/files.json" >"$staff/$student/stage.log" 2>&1; then
+    echo "$student,0,,0,grader error (staging)" >"$dir/score.csv"
     return 0
   fi
-  local args=(--no-colour --jobs 1 --impl "class_$id" --report-dir "$dir")
+  "$build/bin/cg-build-submission" --submission "$modules.stage" --out "$modules" --name "$student" \
+    >"$staff/$student/build.log" 2>&1 || status=$?
+  if [[ $status -eq 1 ]]; then
+    cp "$modules/compile-errors.txt" "$dir/compile-errors.txt"
+    echo "$student,0,,0,compile error" >"$dir/score.csv"
+    return 0
+  elif [[ $status -ne 0 ]]; then
+    echo "$student,0,,0,grader error (build)" >"$dir/score.csv"
+    return 0
+  fi
+  local args=(--no-colour --jobs 1 --impl "$modules/" --report-dir "$dir")
+  "$build/bin/cg-grade" --help 2>/dev/null | grep -q -- --staff-report && args+=(--staff-report "$staff/$student/report")
   [[ -n "$only" ]] && args+=(--only "$only")
-  if ! "$build/bin/cg-grade" "${args[@]}" >"$dir/grade.log" 2>&1; then
+  if ! "$build/bin/cg-grade" "${args[@]}" >"$staff/$student/grade.log" 2>&1; then
     echo "$student,0,,0,grader error" >"$dir/score.csv"
     return 0
   fi
@@ -101,12 +125,13 @@ echo "student,score,max_score,tests_passed,status" >"$out/scores.csv"
 for s in "${students[@]}"; do cat "$out/$s/score.csv"; done >>"$out/scores.csv"
 n=${#students[@]}
 compile_errors="$(grep -c ',compile error$' "$out/scores.csv" || true)"
-python3 - "$n" "$jobs" "$grader_seconds" "$modules_seconds" "$grade_seconds" "$compile_errors" "$out" <<'PY'
+python3 - "$n" "$jobs" "$grader_seconds" "$grade_seconds" "$compile_errors" "$out" <<'PY'
 import sys
 n, jobs = int(sys.argv[1]), int(sys.argv[2])
-grader, modules, grade = map(float, sys.argv[3:6])
-print(f"grade-class: {n} submissions, {jobs} at a time ({sys.argv[6]} did not compile)")
-print(f"  build: grader {grader:.1f} s (once), submissions' modules {modules:.1f} s ({modules / n:.2f} s each)")
-print(f"  grading: {grade:.1f} s ({grade / n:.2f} s per submission, {n / grade * 60:.1f} submissions per minute)")
-print(f"  scores: {sys.argv[7]}/scores.csv")
+grader, grade = map(float, sys.argv[3:5])
+print(f"grade-class: {n} submissions, {jobs} at a time ({sys.argv[5]} did not compile)")
+print(f"  build: grader {grader:.1f} s (once)")
+print(f"  each submission built in its cage and graded: {grade:.1f} s ({grade / n:.2f} s per submission, "
+      f"{n / grade * 60:.1f} submissions per minute)")
+print(f"  scores: {sys.argv[6]}/scores.csv; staff-only logs and hidden tests' details: {sys.argv[6]}/.staff/")
 PY

@@ -2,6 +2,7 @@
 # Makes the Gradescope autograder bundle: a zip with, at its root,
 #   setup.sh         installs the packages, builds the grader once (with the stubs)
 #   run_autograder   grades /autograder/submission into /autograder/results/results.json
+#   stage_submission.py  finds the student's files in the submission (bounded unpacking)
 #   course/          the grader's tree: the student release plus the hidden tests'
 #                    rubric entries and references (never solutions/)
 #   autograder.conf  only with --only: the tests this Gradescope assignment grades
@@ -37,8 +38,8 @@ out="$(cd "$(dirname "$out")" && pwd)/$(basename "$out")"
 work="$(mktemp -d)"
 trap 'rm -rf "$work"' EXIT
 "$repo/scripts/export-student-release.sh" "${export_args[@]}" "$work/course"
-cp "$here/setup.sh" "$here/run_autograder" "$work/"
-chmod 755 "$work/setup.sh" "$work/run_autograder"
+cp "$here/setup.sh" "$here/run_autograder" "$here/stage_submission.py" "$work/"
+chmod 755 "$work/setup.sh" "$work/run_autograder" "$work/stage_submission.py"
 if [[ -n "$only" ]]; then
   # The caller's CG_GRADE_ONLY, if any, still wins (tests, regrading one test).
   printf 'CG_GRADE_ONLY="${CG_GRADE_ONLY-%s}"\n' "$only" >"$work/autograder.conf"

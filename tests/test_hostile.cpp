@@ -1,4 +1,4 @@
-// Hostile submissions (tests/hostile/hostile.json): each is the solution with one hostile
+// Hostile submissions (tests/hostile/*.json): each is the solution with one hostile
 // edit, and must lose exactly the tests its entry names, for the reason it names, while
 // every other test of the run still passes and cg-grade writes its report. Each entry is
 // its own test case (registered from the JSON file when this program starts), so CTest
@@ -12,6 +12,7 @@
 #include "grade_support.h"
 #include "test_support.h"
 
+#include <algorithm>
 #include <catch2/catch.hpp>
 #include <chrono>
 #include <deque>
@@ -25,9 +26,25 @@ using Catch::Matchers::Contains;
 
 namespace {
 
+// Every entry of every tests/hostile/*.json, in file order (the file name is kept as "file").
 const nlohmann::json& hostileCases() {
-    static const nlohmann::json cases =
-        nlohmann::json::parse(cg::test::readText(cg::test::sourcePath("tests/hostile/hostile.json")))["hostile"];
+    static const nlohmann::json cases = [] {
+        std::vector<std::filesystem::path> files;
+        for (const auto& entry : std::filesystem::directory_iterator(cg::test::sourcePath("tests/hostile"))) {
+            if (entry.path().extension() == ".json") files.push_back(entry.path());
+        }
+        std::sort(files.begin(), files.end());
+        nlohmann::json all = nlohmann::json::array();
+        for (const std::filesystem::path& file : files) {
+            // Kept in a variable: a range-for over a member of a temporary reads freed memory.
+            const nlohmann::json document = nlohmann::json::parse(cg::test::readText(file.string()));
+            for (nlohmann::json c : document["hostile"]) {
+                c["file"] = file.filename().string();
+                all.push_back(std::move(c));
+            }
+        }
+        return all;
+    }();
     return cases;
 }
 
@@ -213,7 +230,7 @@ const bool registered = [] {
 
 }  // namespace
 
-TEST_CASE("every hostile submission of tests/hostile/hostile.json is built and graded", "[hostile]") {
+TEST_CASE("every hostile submission of tests/hostile/*.json is built and graded", "[hostile]") {
     CHECK(registered);
     CHECK(hostileCases().size() >= 12);
     std::set<std::string> names;

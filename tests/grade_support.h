@@ -8,29 +8,39 @@
 
 namespace cg::test {
 
-// One cg-grade run of implementation `impl` (a module's short name), its report in
-// <build>/test-tmp/grade-<name>; `extra`: more options.
+// One cg-grade run of implementation `impl` (a module's short name, or a caged build's
+// folder), its report in <build>/test-tmp/grade-<name> and the staff's full report
+// (hidden tests in full) in <build>/test-tmp/grade-<name>-staff; `extra`: more options;
+// `environment`: NAME=value words put before the command.
 struct Graded {
     int exitCode;
     std::string output;
-    nlohmann::json results;
+    nlohmann::json results;                     // what a student gets
     std::map<std::string, nlohmann::json> byId;
+    nlohmann::json staffResults;                // --staff-report: every test in full
+    std::map<std::string, nlohmann::json> staffById;
     std::string reportDir;
 };
 
-inline Graded grade(const std::string& impl, const std::string& name, const std::string& extra = "") {
+inline Graded grade(const std::string& impl, const std::string& name, const std::string& extra = "",
+                    const std::string& environment = "") {
     const std::string dir = cg::test::tempDir("grade-" + name);
+    const std::string staff = cg::test::tempDir("grade-" + name + "-staff");
     Graded g;
     g.reportDir = dir;
-    const cg::test::CommandResult r = cg::test::run(cg::test::program("cg-grade") + " --no-colour --impl " + impl +
-                                                    " --report-dir " + dir + " --results " + dir + "/copy.json " + extra);
+    const cg::test::CommandResult r =
+        cg::test::run(environment + " " + cg::test::program("cg-grade") + " --no-colour --impl '" + impl +
+                      "' --report-dir " + dir + " --staff-report " + staff + " --results " + dir + "/copy.json " + extra);
     g.exitCode = r.exitCode;
     g.output = r.output;
-    const std::string text = cg::test::readText(dir + "/results.json");
-    if (!text.empty()) {
-        g.results = nlohmann::json::parse(text);
-        for (const auto& t : g.results["tests"]) g.byId[t["extra_data"]["id"].get<std::string>()] = t;
-    }
+    auto parse = [](const std::string& file, nlohmann::json& results, std::map<std::string, nlohmann::json>& byId) {
+        const std::string text = cg::test::readText(file);
+        if (text.empty()) return;
+        results = nlohmann::json::parse(text);
+        for (const auto& t : results["tests"]) byId[t["extra_data"]["id"].get<std::string>()] = t;
+    };
+    parse(dir + "/results.json", g.results, g.byId);
+    parse(staff + "/results.json", g.staffResults, g.staffById);
     return g;
 }
 

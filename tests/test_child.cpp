@@ -85,6 +85,10 @@ TEST_CASE("orphans of a CPU-limited child still count and die with it", "[child]
 }
 
 TEST_CASE("the CPU time of a process tree is read from /proc", "[child]") {
+    // Some CPU time of its own first: the kernel counts in ticks of 10 ms.
+    volatile double sink = 0;
+    const auto start = std::chrono::steady_clock::now();
+    while (std::chrono::steady_clock::now() - start < std::chrono::milliseconds(100)) sink = sink + 1.0;
     CHECK(cg::grader::treeCpuSeconds(getpid()) > 0.0);
     CHECK(cg::grader::treeCpuSeconds(999999999) == 0.0);
 }

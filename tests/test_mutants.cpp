@@ -1,5 +1,6 @@
 // Seeded bugs (tests/mutants/mutants.json): each must lose the points of the tests it
 // names, with the hint it names, while the solution scores full marks.
+#include "grade_support.h"
 #include "test_support.h"
 
 #include <catch2/catch.hpp>
@@ -17,15 +18,11 @@ TEST_CASE("every seeded bug loses points in the tests that name it, with the lik
         DYNAMIC_SECTION("mutant " << name) {
             std::string only;
             for (const nlohmann::json& id : mutant["fails"]) only += (only.empty() ? "" : ",") + id.get<std::string>();
-            const std::string dir = cg::test::tempDir("mutant-" + name);
-            const cg::test::CommandResult r =
-                cg::test::run(cg::test::program("cg-grade") + " --no-colour --impl mutant_" + name + " --only '" +
-                              only + "' --report-dir " + dir);
-            INFO(r.output);
-            REQUIRE(r.exitCode == 0);
-            const nlohmann::json results = nlohmann::json::parse(cg::test::readText(dir + "/results.json"));
-            std::map<std::string, nlohmann::json> byId;
-            for (const auto& t : results["tests"]) byId[t["extra_data"]["id"].get<std::string>()] = t;
+            // The staff's report: a hidden test's likely cause is not in the student's.
+            const cg::test::Graded g = cg::test::grade("mutant_" + name, "mutant-" + name, "--only '" + only + "'");
+            INFO(g.output);
+            REQUIRE(g.exitCode == 0);
+            std::map<std::string, nlohmann::json> byId = g.staffById;
             bool first = true;
             for (const nlohmann::json& idJson : mutant["fails"]) {
                 const std::string id = idJson;

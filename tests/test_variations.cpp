@@ -2,6 +2,7 @@
 // the solutions pass under every variation the issue names (CPU features, vector width,
 // thread count), every seeded bug fails, and the margin between the worst passing
 // variation and the best-scoring bug is printed.
+#include "grade_support.h"
 #include "test_support.h"
 
 #include <catch2/catch.hpp>
@@ -12,17 +13,12 @@ namespace {
 
 struct Run {
     int exitCode;
-    nlohmann::json results;
+    nlohmann::json results;  // the staff's report: hidden tests with their metrics
 };
 
-Run grade(const std::string& impl, const std::string& only, const std::string& environment, const std::string& dir) {
-    const cg::test::CommandResult r = cg::test::run(environment + " " + cg::test::program("cg-grade") +
-                                                    " --no-colour --impl " + impl + " --only '" + only +
-                                                    "' --report-dir " + dir);
-    Run run{r.exitCode, nlohmann::json::object()};
-    const std::string text = cg::test::readText(dir + "/results.json");
-    if (!text.empty()) run.results = nlohmann::json::parse(text);
-    return run;
+Run grade(const std::string& impl, const std::string& only, const std::string& environment, const std::string& name) {
+    const cg::test::Graded g = cg::test::grade(impl, name, "--only '" + only + "'", environment);
+    return {g.exitCode, g.staffResults};
 }
 
 // How far a test is from failing: the larger of FLIP / its tolerance and RMSE / its tolerance.
@@ -54,7 +50,7 @@ TEST_CASE("image tolerances hold across llvmpipe's code paths and fail every see
     for (const auto& v : variations) {
         INFO(v[0]);
         const Run run = grade("solution", "A3.*.gl,A1T5.lit_sphere.gl", v[1],
-                              cg::test::tempDir(std::string("variation-") + std::to_string(&v - variations)));
+                              std::string("variation-") + std::to_string(&v - variations));
         REQUIRE(run.exitCode == 0);
         REQUIRE(run.results["tests"].size() == 11);
         for (const auto& t : run.results["tests"]) {
@@ -84,7 +80,7 @@ TEST_CASE("image tolerances hold across llvmpipe's code paths and fail every see
         ++shadingBugs;
         const std::string name = mutant["name"];
         INFO("mutant " << name);
-        const Run run = grade("mutant_" + name, only, "", cg::test::tempDir("variation-bug-" + name));
+        const Run run = grade("mutant_" + name, only, "", "variation-bug-" + name);
         REQUIRE(run.exitCode == 0);
         for (const auto& t : run.results["tests"]) {
             CHECK(t["status"] == "failed");
@@ -106,8 +102,8 @@ TEST_CASE("image tolerances hold across llvmpipe's code paths and fail every see
 TEST_CASE("the EGL backend passes every GL image test against references made with OSMesa, and without OSMesa auto takes EGL",
           "[variations][egl]") {
     const std::string only = "A1T5.lit_sphere.gl,A3.*.gl";
-    const Run osmesa = grade("solution", only, "", cg::test::tempDir("backend-osmesa"));
-    const Run egl = grade("solution", only, "CG_GL_BACKEND=egl", cg::test::tempDir("backend-egl"));
+    const Run osmesa = grade("solution", only, "", "backend-osmesa");
+    const Run egl = grade("solution", only, "CG_GL_BACKEND=egl", "backend-egl");
     REQUIRE(osmesa.exitCode == 0);
     REQUIRE(egl.exitCode == 0);
     REQUIRE(egl.results["tests"].size() >= 9);
@@ -130,7 +126,7 @@ TEST_CASE("the EGL backend passes every GL image test against references made wi
               << " of its tolerance (1 = failing)" << std::endl;
     // A Mesa without OSMesa (25.1 and later): auto falls back to EGL, and grades the same.
     const Run fallback = grade("solution", "A1T5.lit_sphere.gl", "CG_OSMESA_LIBRARY=/nonexistent/libOSMesa.so.8",
-                               cg::test::tempDir("backend-fallback"));
+                               "backend-fallback");
     REQUIRE(fallback.exitCode == 0);
     const nlohmann::json& t = fallback.results["tests"][0];
     CHECK(t["status"] == "passed");

@@ -10,8 +10,9 @@
 //   cg-grade bless                   make the references from solutions/ (staff)
 //
 // It exits 0 whenever grading ran, whatever the score, and non-zero only when it could
-// not grade, with the reason on stderr: 2. With --fail-if-lost, 1 when
-// a test lost points (for CI checks).
+// not grade, with the reason on stderr: 2; 3 when the machine could not start some
+// test's worker (grade again: not the submission's 0). With --fail-if-lost, 1 when a
+// test lost points (for CI checks).
 #include "cg/error.h"
 #include "cg/runtime_config.h"
 #include "grading.h"
@@ -250,6 +251,17 @@ int main(int argc, char** argv) {
         if (!staffDir.empty()) {
             std::printf("staff report: %s/index.html (hidden tests in full: for course staff only)\n",
                         cg::displayPath(staffDir).c_str());
+        }
+        // A test whose worker the grading machine could not start is not the student's
+        // 0: the reports are written, but the grading must be run again.
+        size_t machineFailures = 0;
+        for (const TestResult& r : results) machineFailures += r.graderFault ? 1 : 0;
+        if (machineFailures > 0) {
+            std::fprintf(stderr,
+                         "cg-grade: %zu test(s) could not be run: this machine could not start their workers "
+                         "(not the submission's fault); grade again\n",
+                         machineFailures);
+            return 3;
         }
         if (failIfLost) {
             for (const TestResult& r : results) {

@@ -55,23 +55,22 @@ while read -r file; do
   cp "$repo/solutions/$file" "$submission/$file"
 done <"$repo/assignments/student-files.txt"
 "$build/bin/cg-build-submission" --submission "$submission" --out "$work/module" --quiet
-# The same commands without the cage: the toolchain and flags of cg-config.json.
-plain_build() {
-  python3 - "$build/cg-config.json" "$work/module/src" "$work/plain" <<'PY'
-import json, os, subprocess, sys
+# The same commands without the cage: the toolchain and flags of cg-config.json, written
+# once as a shell script so that the timed part is the compiler alone (as in the cage).
+python3 - "$build/cg-config.json" "$work/module/src" "$work/plain" >"$work/plain.sh" <<'PY'
+import json, shlex, sys
 config, src, out = sys.argv[1:4]
 cage = json.load(open(config))["cage"]
-os.makedirs(out, exist_ok=True)
+flags = " ".join(shlex.quote(f) for f in cage["flags"] if f)
+print(f"set -e; mkdir -p {out}; cd {shlex.quote(src)}")
 objects = []
 for rel in ["a1_vectors/vectors.cpp", "a2_brdf/brdf.cpp", "a3_shading/shading.cpp"]:
-    obj = os.path.join(out, os.path.basename(rel) + ".o")
-    subprocess.run([cage["cxx"], *[f for f in cage["flags"] if f], "-pipe", "-Iinclude", "-c", rel, "-o", obj],
-                   cwd=src, check=True)
+    obj = f"{out}/{rel.split('/')[-1]}.o"
+    print(f"{cage['cxx']} {flags} -pipe -Iinclude -c {rel} -o {obj}")
     objects.append(obj)
-subprocess.run([cage["cxx"], "-shared", "-o", os.path.join(out, "lib.so"), *objects, *cage["glue_objects"]],
-               cwd=src, check=True)
+print(f"{cage['cxx']} -shared -o {out}/lib.so {' '.join(objects)} {' '.join(cage['glue_objects'])}")
 PY
-}
+plain_build() { bash "$work/plain.sh"; }
 bc=() bp=()
 for ((i = 0; i < runs; ++i)); do
   start="$(date +%s.%N)"

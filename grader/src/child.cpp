@@ -146,10 +146,7 @@ std::string ChildResult::describe(double limitSeconds) const {
     return "?";
 }
 
-namespace {
-
-// The whole of a small /proc file ("" when it is gone).
-std::string readProc(const char* path) {
+std::string readProcFile(const char* path) {
     const int fd = open(path, O_RDONLY | O_CLOEXEC);
     if (fd < 0) return "";
     std::string text;
@@ -159,11 +156,13 @@ std::string readProc(const char* path) {
     return text;
 }
 
+namespace {
+
 // utime + stime + cutime + cstime of /proc/<pid>/stat, in clock ticks.
 unsigned long long processTicks(pid_t pid) {
     char path[64];
     std::snprintf(path, sizeof path, "/proc/%d/stat", static_cast<int>(pid));
-    const std::string stat = readProc(path);
+    const std::string stat = readProcFile(path);
     // "pid (comm) state ppid ...": comm may hold spaces and ')', so count from the last ')'.
     const size_t close = stat.rfind(')');
     if (close == std::string::npos) return 0;
@@ -203,7 +202,7 @@ double treeCpuSeconds(pid_t root) {
             char childrenPath[320];
             std::snprintf(childrenPath, sizeof childrenPath, "/proc/%d/task/%s/children", static_cast<int>(pid),
                           task->d_name);
-            const std::string children = readProc(childrenPath);
+            const std::string children = readProcFile(childrenPath);
             const char* p = children.c_str();
             while (*p) {
                 char* end = nullptr;

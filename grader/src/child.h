@@ -57,6 +57,10 @@ struct ChildResult {
 
 ChildResult runChild(const ChildSpec& spec);
 
+// The whole of a small file of /proc or /sys, read with plain system calls ("" when it
+// is gone or unreadable).
+std::string readProcFile(const char* path);
+
 // CPU seconds used so far by `root`, its threads and every descendant still alive (and
 // those they have waited for), read from /proc; 0 when it is gone.
 double treeCpuSeconds(pid_t root);

@@ -1,5 +1,7 @@
 #include "sandbox.h"
 
+#include "child.h"
+
 #include <atomic>
 #include <cerrno>
 #include <csignal>
@@ -144,16 +146,6 @@ bool unshareWorks(int flags) {
 
 constexpr int kWorkerNamespaces = CLONE_NEWPID | CLONE_NEWNET | CLONE_NEWIPC;
 
-std::string readSmallFile(const std::string& path) {
-    std::string text;
-    const int fd = open(path.c_str(), O_RDONLY | O_CLOEXEC);
-    if (fd < 0) return text;
-    char buffer[4096];
-    for (ssize_t n; (n = read(fd, buffer, sizeof buffer)) > 0;) text.append(buffer, static_cast<size_t>(n));
-    close(fd);
-    return text;
-}
-
 }  // namespace
 
 bool userNamespacesWork() {
@@ -171,8 +163,8 @@ std::string pidsCgroupBase() {
         // This process's cgroups ("N:pids:/path" for v1, "0::/path" for v2) and where
         // each hierarchy is mounted (/proc/self/mountinfo: field 5 the mount point, the
         // file system type and options after " - ").
-        const std::string cgroups = readSmallFile("/proc/self/cgroup");
-        const std::string mounts = readSmallFile("/proc/self/mountinfo");
+        const std::string cgroups = readProcFile("/proc/self/cgroup");
+        const std::string mounts = readProcFile("/proc/self/mountinfo");
         std::vector<std::string> candidates;
         size_t at = 0;
         while (at < mounts.size()) {
@@ -208,7 +200,7 @@ std::string pidsCgroupBase() {
             } else if (rest.rfind("cgroup2 ", 0) == 0) {
                 const std::string own = ownPath("0::");
                 const std::string base2 = mountPoint + (own == "/" ? "" : own);
-                if (readSmallFile(base2 + "/cgroup.subtree_control").find("pids") != std::string::npos) {
+                if (readProcFile((base2 + "/cgroup.subtree_control").c_str()).find("pids") != std::string::npos) {
                     candidates.push_back(base2);
                 }
             }

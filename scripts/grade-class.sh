@@ -101,8 +101,7 @@ grade_one() {
     echo "$student,0,,0,grader error (build)" >"$dir/score.csv"
     return 0
   fi
-  local args=(--no-colour --jobs 1 --impl "$modules/" --report-dir "$dir")
-  "$build/bin/cg-grade" --help 2>/dev/null | grep -q -- --staff-report && args+=(--staff-report "$staff/$student/report")
+  local args=(--no-colour --jobs 1 --impl "$modules/" --report-dir "$dir" --staff-report "$staff/$student/report")
   [[ -n "$only" ]] && args+=(--only "$only")
   if ! "$build/bin/cg-grade" "${args[@]}" >"$staff/$student/grade.log" 2>&1; then
     echo "$student,0,,0,grader error" >"$dir/score.csv"

@@ -2,7 +2,7 @@ cmake_minimum_required(VERSION 3.22)
 project(cg_shading VERSION 0.1.0 LANGUAGES C CXX)
 
 # ---------------------------------------------------------------------------
-# Which implementation of the student contract the programs run (DESIGN.md §2).
+# Which implementation of the student contract the programs run.
 # assignments/ (the stubs) by default, solutions/ for staff, or any folder with
 # the same layout (a student's submission). Only the files listed in
 # assignments/student-files.txt are taken from it; everything else comes from
@@ -23,7 +23,7 @@ set(CMAKE_POSITION_INDEPENDENT_CODE ON)
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE RelWithDebInfo CACHE STRING "Build type" FORCE)
 endif()
-# Programs land in <build>/bin (a machine interface CI scripts rely on, DESIGN.md §4).
+# Programs land in <build>/bin (a machine interface CI scripts rely on).
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/bin")
 set(CMAKE_LIBRARY_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/lib")
 set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/lib")

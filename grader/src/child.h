@@ -1,7 +1,7 @@
 #pragma once
 // Running one test in a child process: the parent alone scores and writes results;
 // whatever the child does (crash, abort, loop, flood its output, exit early) it can
-// only cost its own test (DESIGN.md §4).
+// only cost its own test.
 #include <string>
 #include <sys/types.h>
 #include <vector>

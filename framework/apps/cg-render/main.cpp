@@ -3,6 +3,7 @@
 //   cg-render meshes/scenes/a1_sphere.json -o sphere.png
 //   cg-render scene.json -o out.png --impl solution     (staff builds: the solutions)
 //   cg-render scene.json -o out.png --path software     (the software rasterizer)
+//   cg-render scene.json -o out.png --shader-dir DIR    (student shader files from DIR first)
 #include "cg/course.h"
 #include "cg/gl/context.h"
 #include "cg/gl/renderer.h"
@@ -13,10 +14,11 @@
 #include <CLI/CLI.hpp>
 #include <chrono>
 #include <cstdio>
+#include <set>
 
 int main(int argc, char** argv) {
     CLI::App app{"Renders a scene file to a PNG image, headlessly (OSMesa or EGL)."};
-    std::string scenePath, output = "render.png", impl = "submission", backend = "auto", path = "gl";
+    std::string scenePath, output = "render.png", impl = "submission", backend = "auto", path = "gl", shaderDir;
     int width = 0, height = 0, threads = 0;
     bool affine = false, uber = false;
     app.add_option("scene", scenePath, "scene file (JSON, see meshes/scenes/README.md)")->required();
@@ -30,6 +32,9 @@ int main(int argc, char** argv) {
     app.add_option("--threads", threads, "software path: threads (0: all cores)");
     app.add_flag("--affine", affine, "software path: affine instead of perspective-correct interpolation (to see the difference)");
     app.add_flag("--uber", uber, "GL path: one shader that carries every model and light count, instead of one per scene");
+    app.add_option("--shader-dir", shaderDir,
+                   "GL path: read the student shader files (assignments/student-files.txt) from DIR first, "
+                   "then from the implementation's folders");
     app.add_option("--width", width, "override the scene's image width");
     app.add_option("--height", height, "override the scene's image height");
     CLI11_PARSE(app, argc, argv);
@@ -61,7 +66,17 @@ int main(int argc, char** argv) {
             auto context = cg::gl::OffscreenContext::create(cg::gl::parseBackend(backend));
             cg::gl::RendererOptions options;
             options.specialize = !uber;
-            cg::gl::SceneRenderer renderer(cg::gl::ShaderLibrary::forModule(config, module), options);
+            cg::gl::ShaderLibrary library = cg::gl::ShaderLibrary::forModule(config, module);
+            if (!shaderDir.empty()) {
+                std::vector<std::string> dirs{shaderDir};
+                dirs.insert(dirs.end(), module.shaderDirs.begin(), module.shaderDirs.end());
+                std::set<std::string> names;
+                for (const std::string& file : config.studentFiles()) {
+                    if (file.rfind("shaders/", 0) == 0) names.insert(file.substr(8));
+                }
+                library = cg::gl::ShaderLibrary(dirs, config.stubShaderDir(), config.frameworkShaderDir(), names);
+            }
+            cg::gl::SceneRenderer renderer(library, options);
             image = renderer.render(scene);
             device = context->description();
             for (const cg::gl::GlslTodo& todo : renderer.todos()) {
@@ -75,6 +90,10 @@ int main(int argc, char** argv) {
         std::printf("%s: %dx%d, %zu objects, %.0f ms on %s\n", output.c_str(), scene.width, scene.height,
                     scene.objects.size(), ms, device.c_str());
         for (const std::string& note : notes) std::printf("note: %s\n", note.c_str());
+    } catch (const cg::gl::ShaderError& e) {
+        // Each line starts with file:line, as a compiler's do, for editors to jump to.
+        std::fprintf(stderr, "cg-render: the shaders do not compile or link:\n%s\n", e.what());
+        return 1;
     } catch (const cg::Error& e) {
         std::fprintf(stderr, "cg-render: %s\n", e.what());
         return 1;

@@ -56,7 +56,7 @@ class Assembler {
 public:
     explicit Assembler(const ShaderLibrary& library) : library_(library) {}
 
-    void include(const std::string& name, const std::string& fromFile, int fromLine) {
+    void include(const std::string& name, const std::string& fromFile, int fromLine, int fromIndex = -1) {
         std::string path;
         try {
             path = library_.resolve(name);
@@ -71,14 +71,18 @@ public:
         if (!in) throw Error(displayPath(path) + ": cannot open the shader file");
         std::ostringstream text;
         text << in.rdbuf();
-        addSource(text.str(), displayPath(canonical.string()), library_.isStudentFile(name));
+        addSource(text.str(), displayPath(canonical.string()), library_.isStudentFile(name), fromIndex, fromLine);
     }
 
-    // One file's text (or generated text) with its includes expanded.
-    void addSource(const std::string& text, const std::string& shown, bool student) {
-        out.files.push_back(shown);
+    // One file's text (or generated text) with its includes expanded. `from` and
+    // `fromLine`: the file (index in out.files) and line that include it, -1 for the
+    // file compiled.
+    void addSource(const std::string& text, const std::string& shown, bool student, int from = -1,
+                   int fromLine = 0) {
         const int index = static_cast<int>(out.files.size());
-        out.text += "#line 1 " + std::to_string(index) + "\n";
+        out.files.push_back(shown);
+        out.studentFiles.push_back(student);
+        out.includedFrom.push_back({from, fromLine});
         bool inBlock = false;
         std::istringstream in(text);
         std::string line;
@@ -87,12 +91,13 @@ public:
             const std::string code = stripComments(line, inBlock);
             std::smatch match;
             if (std::regex_match(code, match, includePattern())) {
-                include(match[1].str(), shown, number);
-                out.text += "#line " + std::to_string(number + 1) + " " + std::to_string(index) + "\n";
+                // The included text takes the place of this line, so that every line
+                // of out.text still has exactly one origin.
+                include(match[1].str(), shown, number, index);
                 continue;
             }
             if (std::regex_match(code, versionPattern())) {
-                out.text += "// (#version is set by the framework) " + line + "\n";
+                append("// (#version is set by the framework) " + line, index, number);
                 continue;
             }
             if (student) {
@@ -100,39 +105,65 @@ public:
                     out.todos.push_back({(*it)[1].str(), shown, number});
                 }
             }
-            out.text += line + "\n";
+            append(line, index, number);
         }
+    }
+
+    // Generated lines (the prologue), each its own line of out.text.
+    void appendGenerated(const std::string& text) {
+        std::istringstream in(text);
+        std::string line;
+        while (std::getline(in, line)) append(line, -1, 0);
     }
 
     ShaderSource out;
 
 private:
+    void append(const std::string& line, int file, int number) {
+        out.text += line;
+        out.text += '\n';
+        out.lines.push_back({file, number});
+    }
+
     const ShaderLibrary& library_;
     std::set<std::string> seen_;
 };
 
 }  // namespace
 
+ShaderSource::Origin ShaderSource::origin(int textLine) const {
+    if (textLine < 1 || textLine > static_cast<int>(lines.size())) return {};
+    const Origin o = lines[static_cast<size_t>(textLine - 1)];
+    if (o.file < 0 || o.file >= static_cast<int>(files.size())) return {};
+    return o;
+}
+
+std::string ShaderSource::where(const Origin& o) const {
+    if (o.file < 0 || o.file >= static_cast<int>(files.size())) return "<generated prologue>";
+    return files[static_cast<size_t>(o.file)] + ":" + std::to_string(o.line);
+}
+
 std::string ShaderSource::mapLog(const std::string& driverLog) const {
     // Mesa: "0:12(5): error: ..."; NVIDIA: "0(12) : error ..."; AMD/Intel: "ERROR: 0:12: ...".
+    // The source number is ignored (see the header): the line of `text` says it all.
     static const std::regex mesa(R"((\d+):(\d+)\((\d+)\))");
     static const std::regex nvidia(R"((\d+)\((\d+)\) ?)");
     static const std::regex generic(R"((ERROR|WARNING): (\d+):(\d+):)");
-    auto fileOf = [this](int source) {
-        if (source >= 1 && source <= static_cast<int>(files.size())) return files[source - 1];
-        return std::string("<generated prologue>");
+    auto at = [this](const std::string& line) {
+        const int number = std::stoi(line);
+        const Origin o = origin(number);
+        return o.file < 0 ? "<generated prologue>:" + std::to_string(number) : where(o);
     };
     std::istringstream in(driverLog);
     std::string line, mapped;
     while (std::getline(in, line)) {
         std::smatch m;
         if (std::regex_search(line, m, mesa) && m.position(0) == 0) {
-            line = fileOf(std::stoi(m[1])) + ":" + m[2].str() + ":" + m[3].str() + m.suffix().str();
+            line = at(m[2]) + ":" + m[3].str() + m.suffix().str();
         } else if (std::regex_search(line, m, nvidia) && m.position(0) == 0) {
-            line = fileOf(std::stoi(m[1])) + ":" + m[2].str() + m.suffix().str();
+            line = at(m[2]) + m.suffix().str();
         } else if (std::regex_search(line, m, generic)) {
-            line = m.prefix().str() + fileOf(std::stoi(m[2])) + ":" + m[3].str() + ": " +
-                   (m[1] == "ERROR" ? "error" : "warning") + m.suffix().str();
+            line = m.prefix().str() + at(m[3]) + ": " + (m[1] == "ERROR" ? "error" : "warning") + m.suffix().str();
         }
         mapped += line + "\n";
     }
@@ -217,7 +248,7 @@ std::string ShaderLibrary::resolve(const std::string& name) const {
 
 ShaderSource ShaderLibrary::assemble(const std::string& name, const std::string& prologue) const {
     Assembler assembler(*this);
-    assembler.out.text = "#version 330 core\n" + prologue + "#define CG_TODO(tag)\n";
+    assembler.appendGenerated("#version 330 core\n" + prologue + "#define CG_TODO(tag)\n");
     assembler.include(name, "", 0);
     return std::move(assembler.out);
 }
@@ -225,7 +256,7 @@ ShaderSource ShaderLibrary::assemble(const std::string& name, const std::string&
 ShaderSource ShaderLibrary::assembleText(const std::string& text, const std::string& displayName,
                                          const std::string& prologue) const {
     Assembler assembler(*this);
-    assembler.out.text = "#version 330 core\n" + prologue + "#define CG_TODO(tag)\n";
+    assembler.appendGenerated("#version 330 core\n" + prologue + "#define CG_TODO(tag)\n");
     assembler.addSource(text, displayName, false);
     return std::move(assembler.out);
 }
@@ -249,6 +280,115 @@ std::string infoLog(GLuint object, bool program) {
     return log;
 }
 
+// Where a function is declared, defined and called in a source, found in its text with
+// comments blanked (one line at a time: a declaration split over lines is found by its
+// first line).
+struct FunctionSites {
+    std::vector<ShaderSource::Origin> prototypes, definitions, calls;
+};
+
+FunctionSites findFunction(const ShaderSource& source, const std::string& name) {
+    FunctionSites sites;
+    if (!std::regex_match(name, std::regex(R"([A-Za-z_]\w*)"))) return sites;
+    const std::regex declaration(R"(^\s*(?:(?:in|out|inout|const|highp|mediump|lowp)\s+)*[A-Za-z_]\w*\s+)" + name +
+                                 R"(\s*\()");
+    const std::regex use("\\b" + name + R"(\s*\()");
+    std::istringstream in(source.text);
+    std::string line;
+    bool inBlock = false;
+    for (int number = 1; std::getline(in, line); ++number) {
+        const std::string code = stripComments(line, inBlock);
+        const ShaderSource::Origin o = source.origin(number);
+        std::smatch m;
+        if (std::regex_search(code, m, declaration) && m.prefix().str().find_first_not_of(" \t") == std::string::npos &&
+            code.compare(m.position(0), 6, "return") != 0) {
+            const std::string rest = m.suffix().str();
+            const size_t semicolon = rest.find(';'), brace = rest.find('{');
+            (semicolon != std::string::npos && (brace == std::string::npos || semicolon < brace) ? sites.prototypes
+                                                                                                : sites.definitions)
+                .push_back(o);
+            continue;
+        }
+        for (std::sregex_iterator it(code.begin(), code.end(), use), end; it != end; ++it) sites.calls.push_back(o);
+    }
+    return sites;
+}
+
+// The first of `sites` in a student's file, else the first of all.
+const ShaderSource::Origin* preferStudent(const ShaderSource& source, const std::vector<ShaderSource::Origin>& sites) {
+    for (const ShaderSource::Origin& o : sites) {
+        if (o.file >= 0 && source.studentFiles[static_cast<size_t>(o.file)]) return &o;
+    }
+    return sites.empty() ? nullptr : &sites.front();
+}
+
+bool isStudent(const ShaderSource& source, const ShaderSource::Origin& o) {
+    return o.file >= 0 && o.file < static_cast<int>(source.studentFiles.size()) &&
+           source.studentFiles[static_cast<size_t>(o.file)];
+}
+
+// The function a driver message names: "call to `lambert(Material, ...)'" or
+// "function `foo'" (Mesa), "'foo' : no matching overloaded function" (others).
+std::string functionNamed(const std::string& message) {
+    static const std::regex call(R"(call to [`'"]([A-Za-z_]\w*)\s*\()");
+    static const std::regex function(R"(function [`'"]([A-Za-z_]\w*)['`"(])");
+    static const std::regex overload(R"('([A-Za-z_]\w*)' : no matching overloaded function)");
+    std::smatch m;
+    if (std::regex_search(message, m, call) || std::regex_search(message, m, function) ||
+        std::regex_search(message, m, overload)) {
+        return m[1];
+    }
+    return {};
+}
+
+// "a.glsl is #included by b.glsl:7, which is #included by c.frag:2", or "" for the
+// file compiled itself.
+std::string inclusionChain(const ShaderSource& source, int file) {
+    std::string chain;
+    for (int f = file, guard = 0; f > 0 && f < static_cast<int>(source.files.size()) && guard < 64; ++guard) {
+        const ShaderSource::Inclusion& inc = source.includedFrom[static_cast<size_t>(f)];
+        if (inc.from < 0) break;
+        chain += (chain.empty() ? source.files[static_cast<size_t>(f)] + " is #included by "
+                                : std::string(", which is #included by ")) +
+                 source.where({inc.from, inc.line});
+        f = inc.from;
+    }
+    return chain;
+}
+
+// The mapped compile log, and for an error at a call in the framework's (or the
+// grader's) code of a function a student's file defines, one more error at that
+// definition: its parameters are what the student has to fix.
+std::string compileMessage(GLenum stage, const ShaderSource& source, const std::string& driverLog) {
+    static const std::regex located(R"(^\d+[:(](\d+)\)?)");
+    const std::string mapped = source.mapLog(driverLog);
+    std::string extra;
+    int firstFile = -1;
+    std::istringstream in(driverLog);
+    for (std::string line; std::getline(in, line);) {
+        std::smatch m;
+        if (!std::regex_search(line, m, located)) continue;
+        const ShaderSource::Origin at = source.origin(std::stoi(m[1]));
+        if (firstFile < 0) firstFile = at.file;
+        if (isStudent(source, at)) continue;
+        const std::string name = functionNamed(line);
+        if (name.empty()) continue;
+        const FunctionSites sites = findFunction(source, name);
+        const ShaderSource::Origin* defined = preferStudent(source, sites.definitions);
+        if (!defined) defined = preferStudent(source, sites.prototypes);
+        if (!defined || !isStudent(source, *defined)) continue;
+        extra += source.where(*defined) + ": error: " + name + " does not take the arguments " + source.where(at) +
+                 " passes it: give it the parameters of the contract (the handout and assignments/include/cg/)\n";
+    }
+    const std::string kind = stage == GL_VERTEX_SHADER ? "vertex" : "fragment";
+    const std::string main = source.files.empty() ? "?" : source.files.front();
+    std::string message = extra + mapped + "the " + kind + " shader does not compile (" + main +
+                          "): fix the first error above first, later ones often follow from it";
+    const std::string chain = inclusionChain(source, firstFile);
+    if (!chain.empty()) message += "; " + chain;
+    return message;
+}
+
 GLuint compileStage(GLenum stage, const ShaderSource& source) {
     const GLuint shader = glCreateShader(stage);
     const char* text = source.text.c_str();
@@ -257,13 +397,49 @@ GLuint compileStage(GLenum stage, const ShaderSource& source) {
     GLint ok = GL_FALSE;
     glGetShaderiv(shader, GL_COMPILE_STATUS, &ok);
     if (!ok) {
-        const std::string log = source.mapLog(infoLog(shader, false));
+        const std::string message = compileMessage(stage, source, infoLog(shader, false));
         glDeleteShader(shader);
-        const std::string main = source.files.empty() ? "?" : source.files.front();
-        throw ShaderError(main + ": the " + (stage == GL_VERTEX_SHADER ? "vertex" : "fragment") +
-                          " shader does not compile:\n" + log);
+        throw ShaderError(message);
     }
     return shader;
+}
+
+// A link log read for what the driver gives no line: a function declared and called but
+// never defined, found by its name in the sources of both stages.
+std::string linkMessage(const std::string& log, const ShaderSource& vertex, const ShaderSource& fragment) {
+    std::string located;
+    std::set<std::string> done;
+    std::istringstream in(log);
+    for (std::string line; std::getline(in, line);) {
+        const std::string name = functionNamed(line);
+        if (name.empty() || !done.insert(name).second) continue;
+        for (const ShaderSource* source : {&vertex, &fragment}) {
+            const FunctionSites sites = findFunction(*source, name);
+            if (!sites.definitions.empty()) continue;  // defined in this stage: the other one lacks it
+            const ShaderSource::Origin* declared = preferStudent(*source, sites.prototypes);
+            const ShaderSource::Origin* called = preferStudent(*source, sites.calls);
+            if (!declared && !called) continue;
+            const std::string stage = source == &vertex ? "vertex" : "fragment";
+            if (declared) {
+                located += source->where(*declared) + ": error: " + name + " is declared here" +
+                           (called ? " and called at " + source->where(*called) : std::string()) +
+                           ", but never defined (in the " + stage + " shader " + source->files.front() +
+                           "): write its body, or remove the declaration and its calls\n";
+            } else {
+                located += source->where(*called) + ": error: " + name + " is called here but never defined (in the " +
+                           stage + " shader " + source->files.front() + "): write its body, or remove the call\n";
+            }
+            break;  // once a function: both stages usually include the same file
+        }
+    }
+    if (!located.empty()) return located + "the shader program does not link: " + log;
+    // Nothing to point at (an input the vertex shader does not write, ...): the files.
+    std::string files;
+    for (const ShaderSource* source : {&vertex, &fragment}) {
+        for (const std::string& f : source->files) files += "  " + f + "\n";
+    }
+    return "the shader program does not link (a function declared but not defined, or an input the vertex "
+           "shader does not write?):\n" + log + "\nfiles of the program:\n" + files;
 }
 
 }  // namespace
@@ -292,14 +468,9 @@ unsigned compileProgram(const ShaderSource& vertex, const ShaderSource& fragment
     GLint ok = GL_FALSE;
     glGetProgramiv(program, GL_LINK_STATUS, &ok);
     if (!ok) {
-        // Link errors name no line; the files involved are what helps.
-        std::string files;
-        for (const std::string& f : fragment.files) files += "  " + f + "\n";
-        const std::string log = infoLog(program, true);
+        const std::string message = linkMessage(infoLog(program, true), vertex, fragment);
         glDeleteProgram(program);
-        throw ShaderError("the shader program does not link (a function declared but not defined, or "
-                          "an input the vertex shader does not write?):\n" + log +
-                          "\nfiles of the fragment shader:\n" + files);
+        throw ShaderError(message);
     }
     return program;
 }

@@ -26,17 +26,43 @@ struct GlslTodo {
     int line = 0;
 };
 
-// One GLSL source, every #include resolved, with "#line L S" directives so that the
-// driver's messages say source S, line L; files[S - 1] is the file of source S
-// (source 0 is the generated prologue: #version and the specialisation #defines).
+// One GLSL source, every #include resolved and inlined, with a table that says which
+// file and line each line of `text` came from.
+//
+// The table, not "#line L S" directives, is what maps the driver's messages back: Mesa
+// keeps S only on single tokens (syntax errors) and reports every error found on a
+// larger construct (a type error, an undeclared name, a bad call) against source 0, so
+// S cannot tell the files apart. The line of `text` is right for every kind of error
+// and on every driver.
 struct ShaderSource {
+    // One line of `text`: files[file] and its line; file -1 for the generated prologue
+    // (#version and the specialisation #defines).
+    struct Origin {
+        int file = -1;
+        int line = 0;
+    };
+    // Where files[i] is #included: files[from] at line `line` (from -1: the file
+    // compiled, files[0]).
+    struct Inclusion {
+        int from = -1;
+        int line = 0;
+    };
+
     std::string text;
-    std::vector<std::string> files;
+    std::vector<std::string> files;    // files[0]: the file (or generated text) compiled
+    std::vector<bool> studentFiles;    // whether files[i] is a student's file
+    std::vector<Inclusion> includedFrom;
+    std::vector<Origin> lines;         // lines[k]: line k + 1 of text
     std::vector<GlslTodo> todos;
 
     // Rewrites a driver log ("0:12(5): error: ..." from Mesa, "0(12) : error ..." from
-    // others) as "path/to/file.glsl:12:5: error: ...".
+    // others) as "path/to/file.glsl:12:5: error: ...", the file and line found from the
+    // line of `text` the driver names.
     std::string mapLog(const std::string& driverLog) const;
+    // Where line `textLine` of text came from (file -1: the prologue, or out of range).
+    Origin origin(int textLine) const;
+    // "path:line" of an origin, "<generated prologue>" for file -1.
+    std::string where(const Origin& o) const;
 };
 
 // A compile or link error; what() is the mapped log, ready to print.

@@ -54,6 +54,7 @@ add_dependencies(test_mutants cg-grade ${CG_MUTANT_TARGETS})
 
 cg_add_catch_test(test_json_scene)
 cg_add_catch_test(test_shader)
+cg_add_catch_test(test_glsl_errors)
 cg_add_catch_test(test_gl)
 cg_add_catch_test(test_course)
 add_dependencies(test_course cg_course_stubs)

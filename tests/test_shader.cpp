@@ -1,4 +1,4 @@
-// Shader files: where each name resolves, #include with #line, CG_TODO markers, and
+// Shader files: where each name resolves, #include with a line table, CG_TODO markers, and
 // compile errors mapped back to file:line.
 #include "cg/gl/context.h"
 #include "cg/gl/shader.h"
@@ -46,7 +46,7 @@ TEST_CASE("student names resolve in the submission, then the stubs, others only 
     CHECK_THROWS_WITH(lib.resolve("../secret.glsl"), Contains("may not contain .."));
 }
 
-TEST_CASE("includes are inlined once each, with #line directives per file", "[shader]") {
+TEST_CASE("includes are inlined once each, each line of the text knowing its file and line", "[shader]") {
     const Tree t = makeTree("shader-include");
     cg::test::writeText(t.framework + "/cg/twice.frag",
                         "#include \"cg/common.glsl\"\n#include \"cg/common.glsl\"\nvoid main() {}\n");
@@ -55,9 +55,15 @@ TEST_CASE("includes are inlined once each, with #line directives per file", "[sh
     REQUIRE(s.files.size() == 2);
     CHECK_THAT(s.files[0], Contains("cg/twice.frag"));
     CHECK_THAT(s.files[1], Contains("cg/common.glsl"));
-    CHECK_THAT(s.text, Contains("#line 1 1\n"));
-    CHECK_THAT(s.text, Contains("#line 1 2\nconst float PI"));
-    CHECK_THAT(s.text, Contains("#line 2 1\n"));  // back in the includer after line 1
+    // No #line: the driver's line of the text is mapped through the table instead.
+    CHECK_THAT(s.text, !Contains("#line"));
+    // #version, #define X, #define CG_TODO, PI (common.glsl:1), main (twice.frag:3).
+    REQUIRE(s.lines.size() == 5);
+    CHECK(s.where(s.origin(1)) == "<generated prologue>");
+    CHECK(s.where(s.origin(4)) == s.files[1] + ":1");
+    CHECK(s.where(s.origin(5)) == s.files[0] + ":3");
+    CHECK(s.includedFrom[1].from == 0);
+    CHECK(s.includedFrom[1].line == 1);
     // One copy of PI, though it is included twice.
     CHECK(s.text.find("const float PI") == s.text.rfind("const float PI"));
 }
@@ -106,17 +112,24 @@ TEST_CASE("CG_TODO markers are found in student files, outside comments", "[shad
     CHECK(s.todos.empty());
 }
 
-TEST_CASE("driver logs are mapped back to file:line", "[shader]") {
+TEST_CASE("driver logs are mapped back to file:line by the line of the text, whatever source number they name",
+          "[shader]") {
     cg::gl::ShaderSource s;
     s.files = {"framework/shaders/cg/mirror.frag", "assignments/shaders/vectors.glsl"};
-    CHECK(s.mapLog("1:12(5): error: `foo' undeclared\n") ==
-          "framework/shaders/cg/mirror.frag:12:5: error: `foo' undeclared\n");
-    CHECK(s.mapLog("2:3(1): error: syntax error\n") == "assignments/shaders/vectors.glsl:3:1: error: syntax error\n");
-    CHECK(s.mapLog("2(7) : error C0000: syntax error\n") == "assignments/shaders/vectors.glsl:7: error C0000: syntax error\n");
-    CHECK(s.mapLog("ERROR: 1:4: 'x' : undeclared identifier\n") ==
-          "framework/shaders/cg/mirror.frag:4: error 'x' : undeclared identifier\n");
+    s.studentFiles = {false, true};
+    s.includedFrom = {{-1, 0}, {0, 2}};
+    // Text lines 1-2: prologue; 3-4: mirror.frag:1-2 (its #include is replaced by
+    // vectors.glsl, lines 5-7); 8: mirror.frag:3.
+    s.lines = {{-1, 0}, {-1, 0}, {0, 1}, {1, 1}, {1, 2}, {1, 3}, {0, 3}};
+    CHECK(s.mapLog("0:3(5): error: `foo' undeclared\n") == "framework/shaders/cg/mirror.frag:1:5: error: `foo' undeclared\n");
+    // Mesa names source 0 for errors found on an expression: the line still says where.
+    CHECK(s.mapLog("0:5(1): error: syntax error\n") == "assignments/shaders/vectors.glsl:2:1: error: syntax error\n");
+    CHECK(s.mapLog("2:5(1): error: syntax error\n") == "assignments/shaders/vectors.glsl:2:1: error: syntax error\n");
+    CHECK(s.mapLog("0(6) : error C0000: syntax error\n") == "assignments/shaders/vectors.glsl:3: error C0000: syntax error\n");
+    CHECK(s.mapLog("ERROR: 0:7: 'x' : undeclared identifier\n") ==
+          "framework/shaders/cg/mirror.frag:3: error 'x' : undeclared identifier\n");
     CHECK_THAT(s.mapLog("0:1(1): error: bad define\n"), Contains("<generated prologue>:1:1"));
-    CHECK_THAT(s.mapLog("7:1(1): error: x\n"), Contains("<generated prologue>:1:1"));
+    CHECK_THAT(s.mapLog("0:99(1): error: x\n"), Contains("<generated prologue>"));
 }
 
 TEST_CASE("a shader that does not compile throws with the student's file and line", "[shader][gl]") {
@@ -134,7 +147,9 @@ TEST_CASE("a shader that does not compile throws with the student's file and lin
         cg::gl::compileProgram(lib.assemble("cg/plain.vert"), lib.assemble("cg/main.frag"));
         FAIL("compiled");
     } catch (const cg::gl::ShaderError& e) {
-        CHECK_THAT(e.what(), Contains("submission/shaders/brdf.glsl:3:"));
+        // The first line names the student's file, not main.frag that includes it.
+        const std::string what = e.what();
+        CHECK_THAT(what.substr(0, what.find('\n')), Contains("submission/shaders/brdf.glsl:3:"));
         CHECK_THAT(e.what(), Contains("fragment shader does not compile"));
     }
     // Fixed, it compiles and links.

@@ -73,6 +73,6 @@ cg_add_catch_test(test_raster)
 
 # Issue-5 areas, each in its own file (tests/cmake/*.cmake): bad inputs and fuzzing,
 # reports, the staff workflow, hostile submissions, the viewer.
-foreach(_area bad_inputs reports staff hostile viewer free_points packaging cage)
+foreach(_area bad_inputs reports staff hostile viewer free_points packaging cage first_run)
   include("${CMAKE_CURRENT_SOURCE_DIR}/cmake/${_area}.cmake" OPTIONAL)
 endforeach()

@@ -7,6 +7,7 @@
 //                                    always gets one too)
 //   cg-grade --staff-report DIR      also the full report for course staff: hidden tests
 //                                    with their details, images and worst inputs
+//   cg-grade --verbose               every test in full, also those whose CG_TODO is there
 //   cg-grade bless                   make the references from solutions/ (staff)
 //
 // It exits 0 whenever grading ran, whatever the score, and non-zero only when it could
@@ -109,7 +110,7 @@ int main(int argc, char** argv) {
         backend = "auto";
     int jobs = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
     double timeoutScale = 1.0, memoryMiB = GradeOptions{}.memoryMiB;
-    bool list = false, noColour = false, noSandbox = false, failIfLost = false;
+    bool list = false, noColour = false, noSandbox = false, failIfLost = false, verbose = false;
     app.add_option("--only", only, "grade only these tests: comma-separated id prefixes or globs (A1, A1T2, *extreme)");
     app.add_option("--impl", impl, "the implementation: submission (this build's), solution, stubs, or a test module");
     app.add_option("--results", resultsPath, "also write Gradescope's results.json here");
@@ -128,6 +129,9 @@ int main(int argc, char** argv) {
     app.add_flag("--fail-if-lost", failIfLost,
                  "exit 1 when a test loses points (CI checks; GitHub Classroom's command grader)");
     app.add_flag("--list", list, "list the tests and exit");
+    app.add_flag("-v,--verbose", verbose,
+                 "show every test in full, also the tests whose CG_TODO is still there (by default one line per "
+                 "unimplemented task)");
     app.add_flag("--no-colour,--no-color", noColour, "plain terminal output");
     app.add_flag("--no-sandbox", noSandbox, "run the workers without Landlock, namespaces or dropping to nobody (debugging)");
     CLI::App* bless = app.add_subcommand("bless", "make the references from solutions/ (course staff)");
@@ -214,13 +218,16 @@ int main(int argc, char** argv) {
         std::fflush(stdout);
         const std::vector<TestResult> results =
             gradeTests(tests, options, [&](const TestResult& r, size_t done, size_t total) {
+                // A test of code not written yet gets its line in the summary's list of
+                // tasks, not one here each.
+                if (!verbose && isFolded(r)) return;
                 std::printf("%s\n", progressLine(forStudents(r), done, total, colour).c_str());
                 std::fflush(stdout);
             });
         const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
         // Everything a student may read shows hidden tests by name, score and status only.
         const std::vector<TestResult> shown = forStudents(results);
-        printSummary(stdout, shown, seconds, colour);
+        printSummary(stdout, shown, seconds, colour, verbose);
 
         HtmlReportInfo html;
         html.title = rubric.title;
@@ -245,7 +252,8 @@ int main(int argc, char** argv) {
         const std::string page = renderHtmlReport(shown, html, studentDir);
         writeHtmlFile(studentDir + "/index.html", page);
         if (!htmlDir.empty()) writeHtmlFile((fs::path(htmlDir) / "index.html").string(), page);
-        std::printf("\nreport: %s/index.html (also results.json, junit.xml, images/)\n",
+        // Right under the score, no blank line: the stubs' first run fits a screen.
+        std::printf("report: %s/index.html (also results.json, junit.xml, images/)\n",
                     cg::displayPath(studentDir).c_str());
         if (!htmlDir.empty()) std::printf("html: %s/index.html\n", cg::displayPath(htmlDir).c_str());
         if (!staffDir.empty()) {

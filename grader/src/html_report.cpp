@@ -117,7 +117,7 @@ details.test>summary::before{content:"\25B8";color:#889}
 details.test[open]>summary::before{content:"\25BE"}
 details.test[open]{padding-bottom:10px}
 details.output>summary{cursor:pointer;font-size:13px;color:#4a5563}
-table.props td.holds{color:var(--pass)}table.props td.fails{color:var(--fail);font-weight:700}table.props td.expected{color:var(--todo)}
+table.props td.holds{color:var(--pass)}table.props td.notrun{color:var(--todo)}table.props td.fails{color:var(--fail);font-weight:700}table.props td.expected{color:var(--todo)}
 .note{color:#4a5563;font-size:13px}
 .lostlist{margin-top:10px;font-size:13px}.lostlist a{color:var(--c)}
 footer{margin-top:40px;color:#7a8492;font-size:12px}
@@ -318,6 +318,13 @@ std::string testBody(const TestResult& r, Embedder& embed, const HtmlReportLimit
     return html;
 }
 
+// Where a task's CG_TODO lines are: "CG_TODO(A2T1) at assignments/a2_brdf/brdf.cpp:12 (lambert)".
+std::string todoPlaces(const TodoTask& task) {
+    std::string places;
+    for (const std::string& p : task.places) places += (places.empty() ? "" : ", ") + p;
+    return places.empty() ? task.tag : "CG_TODO(" + task.tag + ") at " + places;
+}
+
 std::string scoreBar(double score, double maxScore) {
     const double fraction = maxScore > 0 ? std::clamp(score / maxScore, 0.0, 1.0) : 1.0;
     const char* level = fraction >= 0.999 ? "" : fraction >= 0.6 ? " mid" : " low";
@@ -325,22 +332,25 @@ std::string scoreBar(double score, double maxScore) {
            "%\"></span></div>";
 }
 
-// The lecture's table: which model has which property (holds / fails / not run).
+// The lecture's table: which model has which property (propertyCell: holds, fails, not
+// implemented, trivial).
 std::string propertiesTable(const std::vector<TestResult>& results, const std::vector<std::string>& anchors) {
-    const std::vector<std::string> columns = {"nonnegative", "reciprocity", "isotropy", "energy"};
+    const std::vector<std::string>& columns = propertyColumns();
     struct Cell {
         std::string text, css, anchor;
     };
+    static const std::map<std::string, std::string> css = {{"holds", "holds"},
+                                                           {"FAILS", "fails"},
+                                                           {"fails*", "expected"},
+                                                           {"trivial", "notrun"},
+                                                           {"not implemented", "notrun"}};
     std::map<std::string, std::map<std::string, Cell>> rows;
     for (size_t i = 0; i < results.size(); ++i) {
         const TestResult& r = results[i];
-        if (r.property.empty() || !r.metrics.is_object() || !r.metrics.contains("holds") || !r.metrics["holds"].is_boolean()) {
-            continue;
-        }
-        if (std::find(columns.begin(), columns.end(), r.property) == columns.end()) continue;
-        const bool holds = r.metrics["holds"].get<bool>();
-        rows[r.function][r.property] = {holds ? "holds" : (r.expectHolds ? "FAILS" : "fails*"),
-                                        holds ? "holds" : (r.expectHolds ? "fails" : "expected"), anchors[i]};
+        const std::string text = propertyCell(r);
+        if (text.empty()) continue;
+        Cell& cell = rows[r.function][r.property];
+        if (cell.text != "not implemented") cell = {text, css.at(text), anchors[i]};
     }
     if (rows.empty()) return {};
     std::string html = "<h2 id=\"properties\">Properties of your reflection models</h2><table class=\"props\"><tr><th>model</th>";
@@ -360,7 +370,9 @@ std::string propertiesTable(const std::vector<TestResult>& results, const std::v
         html += "</tr>";
     }
     html += "</table><p class=\"note\">fails*: as the lecture teaches, the classic Phong and Blinn-Phong models do not "
-            "conserve energy; that they fail here is the expected answer. FAILS: the property should hold and does not.</p>";
+            "conserve energy; that they fail here is the expected answer. FAILS: the property should hold and does not. "
+            "not implemented: its CG_TODO is still there; trivial: the function ignores its inputs, so nothing of "
+            "its model could be judged.</p>";
     return html;
 }
 
@@ -424,6 +436,17 @@ std::string renderHtmlReport(const std::vector<TestResult>& graded, const HtmlRe
     Embedder embed(reportDir, limits);
     std::vector<std::string> anchors;
     for (size_t i = 0; i < results.size(); ++i) anchors.push_back(anchorOf(results[i].id, i + 1));
+    // Tests of code not written yet: one row and one folded section per task, as in the
+    // terminal; each test keeps its anchor, on its line inside its task's section.
+    const std::vector<TodoTask> tasks = foldTodos(results);
+    std::vector<std::string> taskAnchors;
+    std::vector<std::vector<size_t>> tasksOfTest(results.size());
+    for (size_t k = 0; k < tasks.size(); ++k) {
+        taskAnchors.push_back("todo-" + anchorOf(tasks[k].tag, k + 1).substr(2));
+        for (size_t i : tasks[k].tests) tasksOfTest[i].push_back(k);
+    }
+    size_t folded = 0;
+    for (const TestResult& r : results) folded += isFolded(r) ? 1 : 0;
 
     double score = 0, maxScore = 0;
     size_t passed = 0;
@@ -474,13 +497,17 @@ std::string renderHtmlReport(const std::vector<TestResult>& graded, const HtmlRe
                 " tests</a>: ";
         size_t listed = 0;
         for (size_t i = 0; i < results.size(); ++i) {
-            if (results[i].status == Status::Passed) continue;
+            if (results[i].status == Status::Passed || isFolded(results[i])) continue;
             if (++listed > 12) {
                 html += " &hellip;";
                 break;
             }
             html += std::string(listed > 1 ? ", " : "") + "<a class=\"mono " + cssClass(results[i].status) + "\" href=\"#" +
                     anchors[i] + "\">" + htmlEscape(results[i].id) + "</a>";
+        }
+        if (!tasks.empty()) {
+            html += std::string(listed > 0 ? "; " : "") + "<a class=\"todo\" href=\"#todo\">" + std::to_string(folded) +
+                    " not implemented</a> (" + std::to_string(tasks.size()) + " tasks)";
         }
         html += "</p>\n";
     }
@@ -495,8 +522,22 @@ std::string renderHtmlReport(const std::vector<TestResult>& graded, const HtmlRe
     html += "<h2 id=\"tests\">All tests</h2>\n<table class=\"tests\">\n<colgroup><col style=\"width:72px\">"
             "<col style=\"width:280px\"><col style=\"width:310px\"><col style=\"width:104px\"><col></colgroup>\n"
             "<tr><th>result</th><th>test</th><th>name</th><th class=\"num\">points</th><th>why</th></tr>\n";
+    std::vector<bool> taskListed(tasks.size(), false);
     for (size_t i = 0; i < results.size(); ++i) {
         const TestResult& r = results[i];
+        if (isFolded(r)) {
+            for (size_t k : tasksOfTest[i]) {
+                if (taskListed[k]) continue;
+                taskListed[k] = true;
+                html += std::string("<tr class=\"todo\"><td>") + badge(Status::NotImplemented) +
+                        "</td><td><a class=\"mono\" href=\"#" + taskAnchors[k] + "\">" + htmlEscape(tasks[k].tag) +
+                        "</a></td><td>" + std::to_string(tasks[k].tests.size()) +
+                        (tasks[k].tests.size() == 1 ? " test" : " tests") + " not implemented</td><td class=\"num mono\">" +
+                        points(tasks[k].score) + "/" + points(tasks[k].maxScore) + "</td><td class=\"why\">" +
+                        htmlEscape(todoPlaces(tasks[k])) + "</td></tr>\n";
+            }
+            continue;
+        }
         const std::string why = oneLine(r.summary, 200);
         html += std::string("<tr class=\"") + cssClass(r.status) + "\"><td>" + badge(r.status) + "</td><td><a class=\"mono\" href=\"#" +
                 anchors[i] + "\">" + htmlEscape(r.id) + "</a></td><td title=\"" + htmlEscape(r.name) + "\">" + htmlEscape(r.name) +
@@ -506,16 +547,40 @@ std::string renderHtmlReport(const std::vector<TestResult>& graded, const HtmlRe
     html += "</table>\n";
 
     // Where points were lost, in full.
-    const size_t lost = results.size() - passed;
+    const size_t lost = results.size() - passed - folded;
     if (lost > 0) {
         html += "<h2 id=\"lost\">Where points were lost (" + std::to_string(lost) + ")</h2>\n";
         for (size_t i = 0; i < results.size(); ++i) {
             const TestResult& r = results[i];
-            if (r.status == Status::Passed) continue;
+            if (r.status == Status::Passed || isFolded(r)) continue;
             html += std::string("<section class=\"test ") + cssClass(r.status) + "\" id=\"" + anchors[i] + "\">\n<h3>" +
                     badge(r.status) + "<span class=\"mono\">" + htmlEscape(r.id) + "</span><span>" + htmlEscape(r.name) +
                     "</span><span class=\"pts\">" + points(r.score) + " / " + points(r.maxScore) + "</span></h3>\n" +
                     testBody(r, embed, limits, true) + "\n</section>\n";
+        }
+    }
+
+    // Not written yet: a task per section, closed; its tests one line each.
+    if (!tasks.empty()) {
+        html += "<h2 id=\"todo\">Not implemented yet (" + std::to_string(folded) + " tests, " +
+                std::to_string(tasks.size()) + " tasks)</h2>\n<p class=\"note\">Delete each CG_TODO line once its "
+                "function is written; the tests below run then.</p>\n";
+        std::vector<bool> anchored(results.size(), false);
+        for (size_t k = 0; k < tasks.size(); ++k) {
+            const TodoTask& task = tasks[k];
+            html += "<details class=\"test todo\" id=\"" + taskAnchors[k] + "\"><summary>" +
+                    badge(Status::NotImplemented) + "<span class=\"mono\">" + htmlEscape(task.tag) +
+                    "</span><span class=\"mono\">" + htmlEscape(todoPlaces(task)) + "</span><span class=\"pts\">" +
+                    std::to_string(task.tests.size()) + (task.tests.size() == 1 ? " test" : " tests") + ", " +
+                    points(task.score) + " / " + points(task.maxScore) + "</span></summary>\n<ul>\n";
+            for (size_t i : task.tests) {
+                const TestResult& r = results[i];
+                html += "<li" + (anchored[i] ? std::string() : " id=\"" + anchors[i] + "\"") + "><span class=\"mono\">" +
+                        htmlEscape(r.id) + "</span> " + htmlEscape(r.name) + " (" + points(r.score) + " / " +
+                        points(r.maxScore) + "): " + htmlEscape(oneLine(r.summary, 300)) + "</li>\n";
+                anchored[i] = true;
+            }
+            html += "</ul>\n</details>\n";
         }
     }
 

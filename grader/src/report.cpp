@@ -144,11 +144,101 @@ std::string progressLine(const TestResult& r, size_t done, size_t total, bool co
     return text;
 }
 
-void printSummary(std::FILE* out, const std::vector<TestResult>& graded, double seconds, bool colour) {
+bool isFolded(const TestResult& result) { return result.status == Status::NotImplemented; }
+
+namespace {
+
+struct TodoRef {
+    std::string tag, place;
+};
+
+// "CG_TODO(A2T1) at assignments/a2_brdf/brdf.cpp:12 (lambert)", as markNotImplemented
+// (worker_client.cpp) writes it, at `at` in one line of `text`.
+bool readTodo(const std::string& text, size_t at, TodoRef& ref) {
+    static const std::string open = "CG_TODO(";
+    if (text.compare(at, open.size(), open) != 0) return false;
+    const size_t close = text.find(')', at);
+    const size_t end = std::min(text.find('\n', at), text.size());
+    if (close == std::string::npos || close > end || text.compare(close + 1, 4, " at ") != 0) return false;
+    ref.tag = text.substr(at + open.size(), close - at - open.size());
+    const size_t from = close + 5;
+    const size_t space = std::min(text.find(' ', from), end);
+    ref.place = text.substr(from, space - from);
+    if (text.compare(space, 2, " (") == 0) {
+        const size_t paren = text.find(')', space);
+        if (paren < end) ref.place += text.substr(space, paren + 1 - space);
+    }
+    return !ref.tag.empty() && !ref.place.empty();
+}
+
+// The CG_TODOs a not-implemented result names: the first in its summary, the others in
+// "also" lines of its details.
+std::vector<TodoRef> todosOf(const TestResult& r) {
+    std::vector<TodoRef> refs;
+    TodoRef ref;
+    const size_t first = r.summary.find("CG_TODO(");
+    if (first != std::string::npos && readTodo(r.summary, first, ref)) refs.push_back(ref);
+    static const std::string also = "also ";
+    for (size_t line = 0; line < r.details.size();) {
+        if (r.details.compare(line, also.size(), also) == 0 && readTodo(r.details, line + also.size(), ref)) {
+            refs.push_back(ref);
+        }
+        const size_t next = r.details.find('\n', line);
+        line = next == std::string::npos ? r.details.size() : next + 1;
+    }
+    return refs;
+}
+
+}  // namespace
+
+std::vector<TodoTask> foldTodos(const std::vector<TestResult>& results) {
+    std::vector<TodoTask> tasks;
+    std::map<std::string, size_t> byTag;
+    for (size_t i = 0; i < results.size(); ++i) {
+        const TestResult& r = results[i];
+        if (!isFolded(r)) continue;
+        std::vector<TodoRef> refs = todosOf(r);
+        // A summary that names no CG_TODO the usual way still gets its line, as it is.
+        if (refs.empty()) refs.push_back({r.summary, ""});
+        for (size_t k = 0; k < refs.size(); ++k) {
+            auto [it, added] = byTag.emplace(refs[k].tag, tasks.size());
+            if (added) tasks.push_back({refs[k].tag, {}, {}, 0.0, 0.0});
+            TodoTask& task = tasks[it->second];
+            if (!refs[k].place.empty() &&
+                std::find(task.places.begin(), task.places.end(), refs[k].place) == task.places.end()) {
+                task.places.push_back(refs[k].place);
+            }
+            if (std::find(task.tests.begin(), task.tests.end(), i) == task.tests.end()) task.tests.push_back(i);
+            if (k == 0) {
+                task.score += r.score;
+                task.maxScore += r.maxScore;
+            }
+        }
+    }
+    return tasks;
+}
+
+const std::vector<std::string>& propertyColumns() {
+    static const std::vector<std::string> columns = {"nonnegative", "reciprocity", "isotropy", "energy"};
+    return columns;
+}
+
+std::string propertyCell(const TestResult& r) {
+    const std::vector<std::string>& columns = propertyColumns();
+    if (r.property.empty() || std::find(columns.begin(), columns.end(), r.property) == columns.end()) return "";
+    // A placeholder's property says nothing of the model it stands in for.
+    if (r.status == Status::NotImplemented) return "not implemented";
+    if (!r.metrics.is_object()) return "";
+    if (r.metrics.contains("trivial")) return "trivial";
+    if (!r.metrics.contains("holds") || !r.metrics["holds"].is_boolean()) return "";
+    return r.metrics["holds"].get<bool>() ? "holds" : (r.expectHolds ? "FAILS" : "fails*");
+}
+
+void printSummary(std::FILE* out, const std::vector<TestResult>& graded, double seconds, bool colour, bool verbose) {
     const std::vector<TestResult> results = bounded(graded);
     bool header = false;
     for (const TestResult& r : results) {
-        if (r.status == Status::Passed) continue;
+        if (r.status == Status::Passed || (!verbose && isFolded(r))) continue;
         if (!header) {
             std::fprintf(out, "\nWhere points were lost:\n");
             header = true;
@@ -160,28 +250,57 @@ void printSummary(std::FILE* out, const std::vector<TestResult>& graded, double 
         const std::string text = explanation(r);
         if (!text.empty()) std::fprintf(out, "    %s\n", terminalText(text, false, "    ").c_str());
     }
-    // The lecture's table: which model has which property (holds / fails / not run).
+    if (!verbose) {
+        const std::vector<TodoTask> tasks = foldTodos(results);
+        if (!tasks.empty()) {
+            size_t count = 0;
+            double lost = 0.0;
+            for (const TestResult& r : results) {
+                if (!isFolded(r)) continue;
+                ++count;
+                lost += r.maxScore - r.score;
+            }
+            std::fprintf(out, "\nNot implemented yet: %zu tests, %s points (delete each CG_TODO line once its "
+                              "function is written; --verbose shows every test in full)\n",
+                         count, points(lost).c_str());
+            for (const TodoTask& task : tasks) {
+                std::string places;
+                for (const std::string& p : task.places) places += (places.empty() ? "" : ", ") + p;
+                const std::string tests = std::to_string(task.tests.size()) + (task.tests.size() == 1 ? " test" : " tests");
+                std::fprintf(out, "  %s%-4s%s %-6s %-56s %s\n", colour ? colourOf(Status::NotImplemented) : "",
+                             label(Status::NotImplemented), colour ? "\033[0m" : "",
+                             terminalText(task.tag, true).c_str(), terminalText(places, true).c_str(), tests.c_str());
+            }
+        }
+    }
+    // The lecture's table: which model has which property.
     std::map<std::string, std::map<std::string, std::string>> properties;
-    const std::vector<std::string> columns = {"nonnegative", "reciprocity", "isotropy", "energy"};
+    const std::vector<std::string>& columns = propertyColumns();
     for (const TestResult& r : results) {
-        if (r.property.empty() || !r.metrics.contains("holds")) continue;
-        if (std::find(columns.begin(), columns.end(), r.property) == columns.end()) continue;
-        const bool holds = r.metrics["holds"].get<bool>();
-        properties[r.function][r.property] = holds ? "holds" : (r.expectHolds ? "FAILS" : "fails*");
+        const std::string cell = propertyCell(r);
+        if (cell.empty()) continue;
+        std::string& slot = properties[r.function][r.property];
+        if (slot != "not implemented") slot = cell;
     }
     if (!properties.empty()) {
-        std::fprintf(out, "\nProperties of your reflection models (fails*: as the lecture teaches, the classic Phong and "
-                          "Blinn-Phong models do not conserve energy)\n");
-        std::fprintf(out, "  %-22s", "");
-        for (const std::string& c : columns) std::fprintf(out, " %-12.12s", c.c_str());
+        // The title in the corner of its table, and the lecture's note only where it
+        // applies: a first run on the stubs has many lines to show already.
+        std::fprintf(out, "\n%-24s", "Properties of your BRDFs");
+        for (const std::string& c : columns) std::fprintf(out, " %-15.15s", c.c_str());
         std::fprintf(out, "\n");
+        bool expectedFailure = false;
         for (const auto& [function, row] : properties) {
             std::fprintf(out, "  %-22s", function.c_str());
             for (const std::string& c : columns) {
                 auto it = row.find(c);
-                std::fprintf(out, " %-12s", it == row.end() ? "-" : it->second.c_str());
+                std::fprintf(out, " %-15s", it == row.end() ? "-" : it->second.c_str());
+                expectedFailure = expectedFailure || (it != row.end() && it->second == "fails*");
             }
             std::fprintf(out, "\n");
+        }
+        if (expectedFailure) {
+            std::fprintf(out, "  fails*: as the lecture teaches, the classic Phong and Blinn-Phong models do not "
+                              "conserve energy\n");
         }
     }
 

@@ -279,6 +279,9 @@ void markNotImplemented(const Response& response, const RubricTest& test, TestRe
     if (passed) {
         result.summary += " (a placeholder has this property trivially; delete the line once the function is written)";
     }
+    // Each "also" on a line of its own: the details before it (an image test's) may not
+    // end in a newline, and the reports fold these lines by task.
+    if (todos.size() > 1 && !result.details.empty() && result.details.back() != '\n') result.details += "\n";
     for (size_t i = 1; i < todos.size(); ++i) result.details += "also " + todos[i] + "\n";
 }
 

@@ -66,7 +66,7 @@ print(f"set -e; mkdir -p {out}; cd {shlex.quote(src)}")
 objects = []
 for rel in ["a1_vectors/vectors.cpp", "a2_brdf/brdf.cpp", "a3_shading/shading.cpp"]:
     obj = f"{out}/{rel.split('/')[-1]}.o"
-    print(f"{cage['cxx']} {flags} -pipe -Iinclude -c {rel} -o {obj}")
+    print(f"{cage['cxx']} {flags} -Iinclude -c {rel} -o {obj}")
     objects.append(obj)
 print(f"{cage['cxx']} -shared -o {out}/lib.so {' '.join(objects)} {' '.join(cage['glue_objects'])}")
 PY

@@ -171,7 +171,10 @@ TEST_CASE("a correct submission built in the cage scores as the solution does", 
     INFO(b.output);
     REQUIRE(b.exitCode == 0);
     CHECK_THAT(b.output, Contains("Landlock"));
-    if (geteuid() == 0) CHECK_THAT(b.output, Contains("runs as nobody"));
+    // As root the compiler runs as nobody, or says why not (a checkout nobody cannot
+    // reach, such as a mktemp clone; Landlock holds either way).
+    if (geteuid() == 0) CHECK((b.output.find("runs as nobody") != std::string::npos ||
+                               b.output.find("nobody cannot reach") != std::string::npos));
     const cg::test::Graded g = cg::test::grade(root + "/build/", "cage-correct", "--only 'A1T1,A1T2,A2T1,A2T4,A3.materials'");
     INFO(g.output.substr(0, 8000));
     REQUIRE(g.exitCode == 0);

@@ -122,6 +122,10 @@ Step runCaged(const std::vector<std::string>& argv, const std::string& cwd, cons
     spec.onlyThisEnvironment = true;  // no CPATH, GCC_EXEC_PREFIX, LD_PRELOAD from the caller
     spec.environment = {"PATH=/usr/bin:/bin", "LC_ALL=C", "TMPDIR=" + tmp, "HOME=" + tmp};
     spec.sandbox = sandbox;
+    // Its messages go to a file, and it has no pipe to reopen: an #include of
+    // /proc/self/fd/1 would otherwise read the compiler's own output pipe and wait for
+    // ever (Landlock does not guard pipes).
+    spec.outputFile = tmp + "/compiler-messages.txt";
     const ChildResult r = runChild(spec);
     Step step;
     step.output = r.output;
@@ -273,7 +277,9 @@ int main(int argc, char** argv) {
             const std::string object = (obj / (fs::path(rel).stem().string() + ".o")).string();
             std::vector<std::string> command = {toolchain.cxx};
             command.insert(command.end(), toolchain.flags.begin(), toolchain.flags.end());
-            command.insert(command.end(), {"-pipe", "-Iinclude", "-c", rel, "-o", object});
+            // No -pipe: the compiler proper would write to a pipe of its own that an #include of
+            // /proc/self/fd/1 could read and wait on for ever; temporary files go to OUT/tmp.
+            command.insert(command.end(), {"-Iinclude", "-c", rel, "-o", object});
             const Step step = runCaged(command, src.string(), tmp.string(), &sandbox, limits);
             messages += step.output;
             if (!step.stopped.empty()) stopped += (stopped.empty() ? "" : "\n") + rel + ": " + step.stopped;

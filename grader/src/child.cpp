@@ -14,6 +14,7 @@
 #include <thread>
 #include <sys/prctl.h>
 #include <sys/resource.h>
+#include <sys/stat.h>
 #include <sys/syscall.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -54,7 +55,11 @@ void say(const char* message) {
     dup2(in, 0);
     dup2(out, 1);
     dup2(out, 2);
-    dup2(result, 3);
+    if (result >= 0) {
+        dup2(result, 3);
+    } else {
+        close(3);
+    }
     // Nothing else of the parent's stays open in the child, but the sandbox's ruleset.
     int ruleset = -1;
     if (kept >= 0) {
@@ -250,6 +255,13 @@ ChildResult runChild(const ChildSpec& spec) {
     for (const std::string& e : environment) envp.push_back(const_cast<char*>(e.c_str()));
     envp.push_back(nullptr);
 
+    const int outputFd =
+        spec.outputFile.empty() ? -1 : open(spec.outputFile.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0600);
+    if (!spec.outputFile.empty() && outputFd < 0) {
+        r.spawnError = spec.outputFile + ": " + std::strerror(errno);
+        for (int fd : {inPipe[0], inPipe[1], outPipe[0], outPipe[1], resultPipe[0], resultPipe[1]}) close(fd);
+        return r;
+    }
     // The child's own process wall, where the sandbox makes one per child (a cgroup).
     const std::string processGroup =
         spec.sandbox ? spec.sandbox->makeProcessGroup(spec.limits.processes) : std::string();
@@ -269,8 +281,8 @@ ChildResult runChild(const ChildSpec& spec) {
         return r;
     }
     if (pid == 0) {
-        execChild(spec, argv.data(), envp.data(), inPipe[0], outPipe[1], resultPipe[1],
-                  processGroup.empty() ? nullptr : processGroup.c_str());
+        execChild(spec, argv.data(), envp.data(), inPipe[0], outputFd >= 0 ? outputFd : outPipe[1],
+                  outputFd >= 0 ? -1 : resultPipe[1], processGroup.empty() ? nullptr : processGroup.c_str());
     }
     setpgid(pid, pid);  // also here, so that kill(-pid) works whoever runs first
     close(inPipe[0]);
@@ -278,6 +290,13 @@ ChildResult runChild(const ChildSpec& spec) {
     close(resultPipe[1]);
 
     int inFd = inPipe[1], outFd = outPipe[0], resultFd = resultPipe[0];
+    if (outputFd >= 0) {
+        // Nothing comes through the pipes: the file has it all.
+        close(outputFd);
+        close(outFd);
+        close(resultFd);
+        outFd = resultFd = -1;
+    }
     setNonBlocking(inFd);
     setNonBlocking(outFd);
     setNonBlocking(resultFd);
@@ -401,6 +420,18 @@ ChildResult runChild(const ChildSpec& spec) {
     }
     for (int fd : {inFd, outFd, resultFd}) {
         if (fd >= 0) close(fd);
+    }
+    if (!spec.outputFile.empty()) {
+        const int fd = open(spec.outputFile.c_str(), O_RDONLY | O_CLOEXEC);
+        if (fd >= 0) {
+            struct stat st {};
+            fstat(fd, &st);
+            r.outputBytes = static_cast<size_t>(st.st_size);
+            r.output.resize(std::min(r.outputBytes, spec.maxOutputBytes));
+            const ssize_t n = pread(fd, r.output.data(), r.output.size(), 0);
+            r.output.resize(n > 0 ? static_cast<size_t>(n) : 0);
+            close(fd);
+        }
     }
     r.seconds = std::chrono::duration<double>(Clock::now() - start).count();
     if (stop == Stop::Cpu) {

@@ -32,6 +32,10 @@ struct ChildSpec {
     ResourceLimits limits;
     std::vector<std::string> environment;  // extra NAME=value entries
     bool onlyThisEnvironment = false;      // `environment` alone, nothing of this process's
+    // Where stdout and stderr go instead of a pipe, with no result channel (fd 3): for a
+    // child that must not find a pipe to itself it could reopen through /proc/self/fd
+    // and block on (the compiler's cage). Read back into `output` when it ends.
+    std::string outputFile;
     const Sandbox* sandbox = nullptr;      // the walls around it (sandbox.h), or none
 };
 

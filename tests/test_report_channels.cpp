@@ -335,12 +335,12 @@ TEST_CASE("a failed hidden test leaves no reference, input or image in the stude
     // A seeded bug that fails a numeric test (worst input, lobe plot) and an image test,
     // both made hidden; A2T1 stays visible and passes.
     const std::string rubric = rubricWithHidden("report-channels-rubric", {"A2T2.phong.random", "A3.materials.software"});
-    const std::string staff = cg::test::tempDir("report-channels-staff");
-    fs::remove_all(staff);
+    // grade() gives cg-grade --staff-report <test-tmp>/grade-<name>-staff.
     const cg::test::Graded g =
         cg::test::grade("mutant_phong_exponent_on_nl", "report-channels-hidden",
                         "--rubric " + rubric + " --only 'A2T1.lambert.random,A2T2.phong.random,A3.materials.software'"
-                        " --junit " + cg::test::tempDir("grade-report-channels-hidden") + "/copy.xml --staff-report " + staff);
+                        " --junit " + cg::test::tempDir("grade-report-channels-hidden") + "/copy.xml");
+    const std::string staff = (fs::path(CG_TEST_BINARY_DIR) / "test-tmp" / "grade-report-channels-hidden-staff").string();
     INFO(g.output);
     REQUIRE(g.exitCode == 0);
     REQUIRE(g.byId.size() == 3);

@@ -6,6 +6,7 @@
 #include "test_support.h"
 
 #include <catch2/catch.hpp>
+#include <unistd.h>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -65,10 +66,11 @@ double pointsOf(const nlohmann::json& rubric, const std::set<std::string>& leave
     return sum;
 }
 
-// The release of the working tree (its uncommitted changes too), made once per process.
+// The release of the working tree (its uncommitted changes too), made once per process,
+// in a folder of that process's own: CTest runs the test cases that use it side by side.
 const std::string& release() {
     static const std::string dir = [] {
-        const std::string d = freshDir("staff-release");
+        const std::string d = freshDir("staff-release-" + std::to_string(getpid()));
         const cg::test::CommandResult r =
             cg::test::run(source("scripts/export-student-release.sh") + " --worktree " + d);
         INFO(r.output);

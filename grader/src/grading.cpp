@@ -119,6 +119,12 @@ std::vector<Result> runPool(const std::vector<const RubricTest*>& tests, int job
 
 }  // namespace
 
+// Appends a line of notes to a test's details, on a line of its own.
+static void addNote(TestResult& result, const std::string& note) {
+    if (!result.details.empty() && result.details.back() != '\n') result.details += '\n';
+    result.details += "note: " + note + "\n";
+}
+
 // A function that calls another of the contract fails when that one does: say so, so
 // that the student fixes the cause first ("phong calls reflection, whose own tests fail").
 void noteFailedDependencies(const std::vector<const RubricTest*>& tests, std::vector<TestResult>& results) {
@@ -141,8 +147,8 @@ void noteFailedDependencies(const std::vector<const RubricTest*>& tests, std::ve
             if (it == failedByFunction.end()) continue;
             std::string ids;
             for (const std::string& id : it->second) ids += (ids.empty() ? "" : ", ") + id;
-            results[i].details += "note: " + tests[i]->function + " calls your " + dependency +
-                                  ", whose own tests fail (" + ids + "): fix that first\n";
+            addNote(results[i], tests[i]->function + " calls your " + dependency + ", whose own tests fail (" + ids +
+                                    "): fix that first");
         }
     }
 }
@@ -171,7 +177,7 @@ std::vector<TestResult> gradeTests(const std::vector<const RubricTest*>& tests, 
             if (results[i].status != Status::TimedOut || !results[i].wallTimeout) continue;
             const double limit = wallLimit(*tests[i], options);
             if (limit > budget) {
-                results[i].details += "note: not run again alone: the reruns' time is spent\n";
+                addNote(results[i], "not run again alone: the reruns' time is spent");
                 continue;
             }
             budget -= limit;
@@ -179,7 +185,7 @@ std::vector<TestResult> gradeTests(const std::vector<const RubricTest*>& tests, 
             if (again.status == Status::TimedOut) {
                 again.summary += " (also when run alone)";
             } else {
-                again.details += "note: it ran out of wall-clock time while other tests ran beside it, and this is its run alone\n";
+                addNote(again, "it ran out of wall-clock time while other tests ran beside it, and this is its run alone");
             }
             results[i] = again;
             if (progress) progress(results[i], 0, tests.size());

@@ -26,15 +26,6 @@ const nlohmann::json& attacks() {
     return cases;
 }
 
-std::vector<std::string> studentFiles() {
-    std::vector<std::string> files;
-    std::istringstream in(cg::test::readText(cg::test::sourcePath("assignments/student-files.txt")));
-    for (std::string line; std::getline(in, line);) {
-        if (!line.empty() && line[0] != '#') files.push_back(line);
-    }
-    return files;
-}
-
 void replaceAll(std::string& text, const std::string& key, const std::string& value) {
     for (size_t at; (at = text.find(key)) != std::string::npos;) text.replace(at, key.size(), value);
 }
@@ -43,7 +34,7 @@ void replaceAll(std::string& text, const std::string& key, const std::string& va
 void makeSubmission(const std::string& dir, bool withSolution) {
     fs::create_directories(dir);
     if (!withSolution) return;
-    for (const std::string& file : studentFiles()) {
+    for (const std::string& file : cg::test::studentFiles()) {
         cg::test::writeText(dir + "/" + file, cg::test::readText(cg::test::sourcePath("solutions/" + file)));
     }
 }

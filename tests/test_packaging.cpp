@@ -20,21 +20,6 @@ namespace fs = std::filesystem;
 
 std::string source(const std::string& rel) { return cg::test::sourcePath(rel); }
 
-std::string quote(const std::string& s) {
-    std::string out = "'";
-    for (char c : s) out += c == '\'' ? std::string("'\\''") : std::string(1, c);
-    return out + "'";
-}
-
-std::vector<std::string> studentFiles() {
-    std::vector<std::string> files;
-    std::istringstream in(cg::test::readText(source("assignments/student-files.txt")));
-    for (std::string line; std::getline(in, line);) {
-        if (!line.empty() && line[0] != '#') files.push_back(line);
-    }
-    return files;
-}
-
 // A student's own version of a file: recognisably not the stub.
 std::string mine(const std::string& rel) { return "// the student's own " + rel + "\n"; }
 
@@ -50,7 +35,7 @@ struct Case {
     // Runs python3 with `code` in the case's folder (to write zips, sockets, ...).
     void python(const std::string& code) const {
         cg::test::writeText(dir + "/make.py", code);
-        const cg::test::CommandResult r = cg::test::run("cd " + quote(dir) + " && python3 make.py");
+        const cg::test::CommandResult r = cg::test::run("cd " + cg::test::shellQuote(dir) + " && python3 make.py");
         INFO(r.output);
         REQUIRE(r.exitCode == 0);
     }
@@ -76,10 +61,10 @@ Staged stage(const Case& c, const std::string& options = "") {
     Staged s;
     s.c = &c;
     const auto start = std::chrono::steady_clock::now();
-    const cg::test::CommandResult r =
-        cg::test::run("timeout -k 5 60 python3 " + quote(source("scripts/gradescope/stage_submission.py")) + " " +
-                      quote(c.sub) + " " + quote(CG_TEST_SOURCE_DIR) + " " + quote(c.stage) + " " + quote(c.report) +
-                      " " + options);
+    const cg::test::CommandResult r = cg::test::run(
+        "timeout -k 5 60 python3 " + cg::test::shellQuote(source("scripts/gradescope/stage_submission.py")) +
+        " " + cg::test::shellQuote(c.sub) + " " + cg::test::shellQuote(CG_TEST_SOURCE_DIR) + " " +
+        cg::test::shellQuote(c.stage) + " " + cg::test::shellQuote(c.report) + " " + options);
     s.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     s.exitCode = r.exitCode;
     s.output = r.output;
@@ -96,7 +81,7 @@ void checkStaged(const Staged& s) {
     CHECK(s.exitCode == 0);
     CHECK(s.seconds < 30);
     REQUIRE(s.report.contains("files"));
-    for (const std::string& rel : studentFiles()) {
+    for (const std::string& rel : cg::test::studentFiles()) {
         INFO(rel);
         CHECK(fs::is_regular_file(s.c->stage + "/" + rel));
         CHECK(s.report["files"].contains(rel));
@@ -118,12 +103,12 @@ std::string zipScript(const std::string& zip, const std::vector<std::pair<std::s
 
 TEST_CASE("packaging: a good submission in a subfolder is staged as before", "[packaging]") {
     const Case c("subfolder");
-    for (const std::string& rel : studentFiles()) c.put("my-project/assignments/" + rel, mine(rel));
+    for (const std::string& rel : cg::test::studentFiles()) c.put("my-project/assignments/" + rel, mine(rel));
     c.put("my-project/assignments/include/cg/extra.h", "// not a student file: never taken\n");
     const Staged s = stage(c);
     checkStaged(s);
     INFO(s.notes);
-    for (const std::string& rel : studentFiles()) {
+    for (const std::string& rel : cg::test::studentFiles()) {
         CHECK(s.isMine(rel));
         CHECK(s.how(rel) == "submitted");
     }
@@ -134,13 +119,13 @@ TEST_CASE("packaging: a good submission in a subfolder is staged as before", "[p
 TEST_CASE("packaging: a good zipped submission is unpacked and staged as before", "[packaging]") {
     const Case c("zipped");
     std::vector<std::pair<std::string, std::string>> entries;
-    for (const std::string& rel : studentFiles()) entries.emplace_back("handin/" + rel, mine(rel));
+    for (const std::string& rel : cg::test::studentFiles()) entries.emplace_back("handin/" + rel, mine(rel));
     entries.emplace_back("handin/README.txt", "not a student file\n");
     c.python(zipScript(c.sub + "/handin.zip", entries));
     const Staged s = stage(c);
     checkStaged(s);
     INFO(s.notes);
-    for (const std::string& rel : studentFiles()) CHECK(s.isMine(rel));
+    for (const std::string& rel : cg::test::studentFiles()) CHECK(s.isMine(rel));
     CHECK_THAT(s.notes, Contains("Unpacked handin.zip."));
     // Only what could be a student file is unpacked.
     CHECK_FALSE(fs::exists(c.stage + ".unzipped/handin.zip/handin/README.txt"));
@@ -238,11 +223,11 @@ TEST_CASE("packaging: a zip compressed too many times is not unpacked, though un
     CHECK(s.isStub("a1_vectors/vectors.cpp"));
     // The environment sets the caps too.
     const cg::test::CommandResult help =
-        cg::test::run("python3 " + quote(source("scripts/gradescope/stage_submission.py")) + " --help");
+        cg::test::run("python3 " + cg::test::shellQuote(source("scripts/gradescope/stage_submission.py")) + " --help");
     CHECK_THAT(help.output, Contains("CG_STAGE_MAX_RATIO"));
     const cg::test::CommandResult loose = cg::test::run(
-        "CG_STAGE_MAX_RATIO=100000 python3 " + quote(source("scripts/gradescope/stage_submission.py")) + " " +
-        quote(c.sub) + " " + quote(CG_TEST_SOURCE_DIR) + " " + quote(c.stage) + " " + quote(c.report));
+        "CG_STAGE_MAX_RATIO=100000 python3 " + cg::test::shellQuote(source("scripts/gradescope/stage_submission.py")) + " " +
+        cg::test::shellQuote(c.sub) + " " + cg::test::shellQuote(CG_TEST_SOURCE_DIR) + " " + cg::test::shellQuote(c.stage) + " " + cg::test::shellQuote(c.report));
     CHECK(loose.exitCode == 0);
     CHECK(cg::test::readText(c.stage + "/a1_vectors/vectors.cpp") == "int stolen;\n");
 }
@@ -371,7 +356,7 @@ TEST_CASE("packaging: a huge student file, or one that is not text, is refused b
 }
 
 TEST_CASE("packaging: the caps' defaults are in --help, and a bad cap is a usage error", "[packaging]") {
-    const std::string script = "python3 " + quote(source("scripts/gradescope/stage_submission.py"));
+    const std::string script = "python3 " + cg::test::shellQuote(source("scripts/gradescope/stage_submission.py"));
     const cg::test::CommandResult help = cg::test::run(script + " --help");
     CHECK(help.exitCode == 0);
     for (const char* s : {"--max-unpacked  CG_STAGE_MAX_UNPACKED  64M", "--max-entry     CG_STAGE_MAX_ENTRY     16M",
@@ -380,9 +365,9 @@ TEST_CASE("packaging: the caps' defaults are in --help, and a bad cap is a usage
         CHECK_THAT(help.output, Contains(s));
     }
     const Case c("bad-cap");
-    const cg::test::CommandResult bad = cg::test::run("CG_STAGE_MAX_UNPACKED=lots " + script + " " + quote(c.sub) +
-                                                      " " + quote(CG_TEST_SOURCE_DIR) + " " + quote(c.stage) + " " +
-                                                      quote(c.report));
+    const cg::test::CommandResult bad = cg::test::run("CG_STAGE_MAX_UNPACKED=lots " + script + " " + cg::test::shellQuote(c.sub) +
+                                                      " " + cg::test::shellQuote(CG_TEST_SOURCE_DIR) + " " + cg::test::shellQuote(c.stage) + " " +
+                                                      cg::test::shellQuote(c.report));
     CHECK(bad.exitCode == 2);
     CHECK_THAT(bad.output, Contains("CG_STAGE_MAX_UNPACKED"));
 }
@@ -397,10 +382,10 @@ nlohmann::json autograde(const Case& c, const std::string& env, const std::strin
     fs::create_directories(build);
     const std::string results = c.dir + "/results/results.json";
     const cg::test::CommandResult r = cg::test::run(
-        "cd " + quote(c.dir) + " && " + env + " AUTOGRADER_ROOT=" + quote(c.dir) + " CG_GRADER_SOURCE=" +
-        quote(sourceTree) + " CG_GRADER_BUILD=" + quote(build) + " CG_GRADER_SUBMISSION=" + quote(c.sub) +
-        " CG_GRADER_RESULTS=" + quote(results) + " timeout -k 5 100 " +
-        quote(source("scripts/gradescope/run_autograder")));
+        "cd " + cg::test::shellQuote(c.dir) + " && " + env + " AUTOGRADER_ROOT=" + cg::test::shellQuote(c.dir) + " CG_GRADER_SOURCE=" +
+        cg::test::shellQuote(sourceTree) + " CG_GRADER_BUILD=" + cg::test::shellQuote(build) + " CG_GRADER_SUBMISSION=" + cg::test::shellQuote(c.sub) +
+        " CG_GRADER_RESULTS=" + cg::test::shellQuote(results) + " timeout -k 5 100 " +
+        cg::test::shellQuote(source("scripts/gradescope/run_autograder")));
     output = r.output;
     INFO(output);
     CHECK(r.exitCode == 0);

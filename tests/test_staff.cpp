@@ -22,12 +22,6 @@ namespace fs = std::filesystem;
 
 std::string source(const std::string& rel) { return cg::test::sourcePath(rel); }
 
-std::string shellQuote(const std::string& s) {
-    std::string out = "'";
-    for (char c : s) out += c == '\'' ? std::string("'\\''") : std::string(1, c);
-    return out + "'";
-}
-
 // A fresh, empty folder under <build>/test-tmp (the export refuses a non-empty one).
 std::string freshDir(const std::string& name) {
     const std::string dir = cg::test::tempDir(name);
@@ -36,17 +30,8 @@ std::string freshDir(const std::string& name) {
     return dir;
 }
 
-std::vector<std::string> studentFiles() {
-    std::vector<std::string> files;
-    std::istringstream in(cg::test::readText(source("assignments/student-files.txt")));
-    for (std::string line; std::getline(in, line);) {
-        if (!line.empty() && line[0] != '#') files.push_back(line);
-    }
-    return files;
-}
-
 void copySolutionFiles(const std::string& to) {
-    for (const std::string& f : studentFiles()) {
+    for (const std::string& f : cg::test::studentFiles()) {
         fs::create_directories(fs::path(to + "/" + f).parent_path());
         fs::copy_file(source("solutions/" + f), to + "/" + f, fs::copy_options::overwrite_existing);
     }
@@ -159,12 +144,12 @@ TEST_CASE("the student release leaves out solutions/, staff tests and the hidden
     CHECK(hidden >= 1);
     // No solution code in it: no file of the release is (or holds) a file of solutions/.
     std::vector<std::string> solutions;
-    for (const std::string& f : studentFiles()) solutions.push_back(cg::test::readText(source("solutions/" + f)));
+    for (const std::string& f : cg::test::studentFiles()) solutions.push_back(cg::test::readText(source("solutions/" + f)));
     for (const auto& entry : fs::recursive_directory_iterator(dir)) {
         if (!entry.is_regular_file()) continue;
         const std::string text = cg::test::readText(entry.path().string());
         for (size_t i = 0; i < solutions.size(); ++i) {
-            INFO(entry.path().string() << " holds solutions/" << studentFiles()[i]);
+            INFO(entry.path().string() << " holds solutions/" << cg::test::studentFiles()[i]);
             CHECK(text.find(solutions[i]) == std::string::npos);
         }
     }

@@ -15,6 +15,7 @@
 #include <memory>
 #include <sstream>
 #include <string>
+#include <vector>
 
 namespace cg::test {
 
@@ -59,6 +60,23 @@ inline CommandResult run(const std::string& command) {
 
 inline std::string program(const std::string& name) { return std::string(CG_TEST_BINARY_DIR) + "/bin/" + name; }
 inline std::string sourcePath(const std::string& relative) { return std::string(CG_TEST_SOURCE_DIR) + "/" + relative; }
+
+// A word for the shell: 'it''s' quoted so that nothing in it is expanded.
+inline std::string shellQuote(const std::string& s) {
+    std::string out = "'";
+    for (char c : s) out += c == '\'' ? std::string("'\\''") : std::string(1, c);
+    return out + "'";
+}
+
+// The files a student edits (assignments/student-files.txt), relative paths.
+inline std::vector<std::string> studentFiles() {
+    std::vector<std::string> files;
+    std::istringstream in(readText(sourcePath("assignments/student-files.txt")));
+    for (std::string line; std::getline(in, line);) {
+        if (!line.empty() && line[0] != '#') files.push_back(line);
+    }
+    return files;
+}
 
 // The message of the cg::Error that f throws; fails the check when it throws none.
 inline std::string errorOf(const std::function<void()>& f) {

@@ -1,4 +1,4 @@
-# Benchmarks (DESIGN.md §6): error against run time of the project's approximations,
+# Benchmarks: error against run time of each approximation the project offers,
 # printed as Markdown tables. They measure; they do not assert (tests/ does that).
 
 # Estimators of the directional albedo: uniform, cosine, lobe, stratified MIS, and the

@@ -1,8 +1,8 @@
 // bench-albedo: error against run time of estimators of the directional albedo
 //     rho(θi) = ∫ f(l, v) cos θv dω_v
-// (DESIGN.md §6): uniform, cosine-weighted and lobe sampling, stratified multiple
-// importance sampling and a deterministic product rule (the grader's, albedo.h), at broad
-// and stiff lobes (shininess 1e4, roughness 0.01) up to grazing incidence (89.9°). It
+// by uniform, cosine-weighted and lobe sampling, stratified multiple importance
+// sampling and a deterministic product rule (the grader's, albedo.h), at broad and
+// stiff lobes (shininess 1e4, roughness 0.01) up to grazing incidence (89.9°). It
 // prints Markdown tables and a conclusion; it checks nothing.
 //
 //   bench-albedo                   about 15 s on two cores
@@ -236,7 +236,7 @@ double certified(const Estimate& e, double reference) {
 }  // namespace
 
 int main(int argc, char** argv) {
-    CLI::App app{"Error against run time of estimators of the directional albedo (DESIGN.md 6)."};
+    CLI::App app{"Error against run time of estimators of the directional albedo."};
     bool quick = false;
     std::string impl;
     app.add_flag("--quick", quick, "N up to 4096, a coarser reference, 8 runs of stratified MIS: a smoke test");

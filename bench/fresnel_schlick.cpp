@@ -1,6 +1,6 @@
 // bench-fresnel: Schlick's approximation against the exact Fresnel reflectance
-// (DESIGN.md §6): its error over the angle of incidence for dielectrics and for the
-// conductor presets, and what each function costs. It prints Markdown tables; it
+// (how wrong it is, what it costs): its error over the angle of incidence for dielectrics
+// and for the conductor presets, and what each function costs. It prints Markdown tables; it
 // checks nothing.
 //
 //   bench-fresnel            about a second
@@ -81,7 +81,7 @@ double secondsFor(long count, Call call) {
 }  // namespace
 
 int main(int argc, char** argv) {
-    CLI::App app{"Schlick's approximation against the exact Fresnel reflectance (DESIGN.md 6)."};
+    CLI::App app{"Schlick's approximation against the exact Fresnel reflectance."};
     bool quick = false;
     std::string impl;
     app.add_flag("--quick", quick, "a tenth of the timed calls: a smoke test");

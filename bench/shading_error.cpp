@@ -1,5 +1,5 @@
 // bench-shading: shading mode × tessellation against an analytic per-pixel reference
-// (DESIGN.md §6). A unit sphere lit by one point light whose highlight sits on it, in two
+// and the cost of each. A unit sphere lit by one point light whose highlight sits on it, in two
 // materials (normalized Blinn-Phong, s = 200; Cook-Torrance gold, m = 0.15). The
 // reference is Phong shading of the exact geometry: every pixel's ray meets the true
 // sphere (analytic intersection, exact normal) and the module's illuminate() shades it;
@@ -254,7 +254,7 @@ std::string sig(double x) {
 }  // namespace
 
 int main(int argc, char** argv) {
-    CLI::App app{"Shading mode × tessellation against an analytic per-pixel reference (DESIGN.md 6)."};
+    CLI::App app{"Shading mode × tessellation against an analytic per-pixel reference."};
     bool quick = false, noGl = false;
     int size = 512, frames = 9;
     std::string impl;

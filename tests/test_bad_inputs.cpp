@@ -1,5 +1,5 @@
 // Bad input gets a clear error that names the file, the line and what to do, and loses
-// nothing else (DESIGN.md §4):
+// nothing else:
 // - the OBJ files of Debian's assimp-testmodels, invalid and edge cases included;
 // - the fuzzers' seeds and what the fuzzers found (tests/fuzz, tests/cmake/bad_inputs.cmake);
 // - damaged references, scenes, meshes and rubrics, through cg-grade's command line as

@@ -1,6 +1,6 @@
 // The reports CI systems and students read: the HTML report (self-contained, escaped,
 // looked at in headless Chromium), JUnit XML, Gradescope's results.json against the
-// fields of its specification (../shared/FORMATS.md), and that gradings repeat exactly.
+// fields of Gradescope's specification of results.json, and that gradings repeat exactly.
 #include "grade_support.h"
 #include "html_report.h"
 #include "test_support.h"

@@ -2,7 +2,7 @@
 //
 // Each function below returns a placeholder so that everything builds and runs from
 // day one. Replace the body, delete the CG_TODO line, rebuild, and run
-//     build/bin/cg-grade --only A1
+//     build/student/bin/cg-grade --only A1
 // The contract (names, conventions, special cases) is in assignments/include/cg/vectors.h.
 #include "cg/vectors.h"
 

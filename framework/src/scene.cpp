@@ -44,7 +44,8 @@ std::string allNames(const Table& table) {
     return list;
 }
 
-// The ranges of DESIGN.md 3.2 and 3.4.
+// The parameter ranges of the contract (cg::Material in assignments/include/cg/material.h,
+// the extreme cases in assignments/include/cg/brdf.h).
 constexpr double kMaxShininess = 1e6;
 constexpr double kMinRoughness = 1e-4;
 constexpr double kMinEta = 1e-3;

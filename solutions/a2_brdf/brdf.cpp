@@ -13,7 +13,7 @@ namespace {
 
 constexpr float kPi = 3.14159265358979323846f;
 
-// The BRDF is 0 unless both the light and the viewer are above the surface (DESIGN.md 3.1).
+// The BRDF is 0 unless both the light and the viewer are above the surface (cg/brdf.h).
 bool aboveSurface(glm::vec3 n, glm::vec3 l, glm::vec3 v) {
     return glm::dot(n, l) > 0.0f && glm::dot(n, v) > 0.0f;
 }

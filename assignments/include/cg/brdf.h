@@ -1,8 +1,9 @@
 #pragma once
-// Assignment 2: the lecture's reflection models (DESIGN.md 3.2).
+// Assignment 2: the lecture's reflection models (a2_brdf/HANDOUT.md: each formula with its
+// slide, and where this contract differs from the slides).
 //
-// Conventions (DESIGN.md 3.1): n, l, v are unit vectors pointing AWAY from the surface
-// point: the normal N, towards the light L, towards the viewer V. A BRDF returns f_r
+// Conventions: n, l, v are unit vectors pointing AWAY from the surface point: the normal
+// N, towards the light L (the lecture's I), towards the viewer V. A BRDF returns f_r
 // in 1/sr as RGB, NOT multiplied by cos θ, and returns 0 where N·L <= 0 or N·V <= 0.
 // Every function returns finite values, and every BRDF non-negative values, for all
 // unit inputs, the extreme cases included: grazing angles (N·L, N·V down to 1e-7),
@@ -14,15 +15,18 @@
 
 namespace cg {
 
-// A2T1: the ideal diffuse reflector, kd / π.
+// A2T1: the ideal diffuse reflector, kd / π: kd is the albedo ρ_d (the Lambert slide's
+// k_d is ρ_d / π, the BRDF itself).
 glm::vec3 lambert(const Material& m, glm::vec3 n, glm::vec3 l, glm::vec3 v);
 
-// A2T2: Phong's lobe as a reciprocal BRDF, ks · max(R(L)·V, 0)^s with s = m.shininess
+// A2T2: Phong's lobe as a reciprocal BRDF (not the slide's L_r = L_i k_s cos^n θ_RV, which
+// is not reciprocal), ks · max(R(L)·V, 0)^s with s = m.shininess
 // and R(L) = reflection(l, n) of assignment 1. Shininess 0 is the constant lobe ks
 // (0^0 = 1).
 glm::vec3 phong(const Material& m, glm::vec3 n, glm::vec3 l, glm::vec3 v);
 
-// A2T3: the energy-normalized Phong BRDF, ks · (s+2)/(2π) · max(R(L)·V, 0)^s.
+// A2T3: the energy-normalized Phong BRDF, ks · (s+2)/(2π) · max(R(L)·V, 0)^s: its albedo at
+// normal incidence is ks, since ∫ cos^s θ cos θ dω = 2π/(s+2) over the hemisphere.
 glm::vec3 phongNormalized(const Material& m, glm::vec3 n, glm::vec3 l, glm::vec3 v);
 
 // A2T4: Blinn-Phong, ks · max(N·H, 0)^s with H = halfway(l, v) of assignment 1.
@@ -34,7 +38,8 @@ glm::vec3 blinnPhong(const Material& m, glm::vec3 n, glm::vec3 l, glm::vec3 v);
 glm::vec3 blinnPhongNormalized(const Material& m, glm::vec3 n, glm::vec3 l, glm::vec3 v);
 
 // A2T6: the Beckmann distribution of microfacet normals with RMS slope m,
-// D = exp(−tan²θh / m²) / (π m² cos⁴θh); 0 for cosThetaH <= 0.
+// D = exp(−tan²θh / m²) / (π m² cos⁴θh), normalized so that ∫ D (N·H) dω_h = 1;
+// 0 for cosThetaH <= 0.
 float beckmann(float cosThetaH, float m);
 
 // A2T7: Cook and Torrance's geometric attenuation (masking and shadowing of V-grooves),
@@ -55,7 +60,8 @@ float fresnelDielectric(float cosThetaI, float eta);
 // fresnelDielectric.
 glm::vec3 fresnelConductor(float cosThetaI, glm::vec3 eta, glm::vec3 k);
 
-// A2T11: Cook-Torrance, kd/π + ks · F · D · G / (4 (N·L)(N·V)) with H = halfway(l, v),
+// A2T11: Cook-Torrance in the microfacet form of Walter et al. (2007),
+// kd/π + ks · F · D · G / (4 (N·L)(N·V)) with H = halfway(l, v),
 // F = fresnelConductor(V·H, eta, k), D = beckmann(N·H, roughness),
 // G = geometryCookTorrance(n, h, l, v).
 glm::vec3 cookTorrance(const Material& m, glm::vec3 n, glm::vec3 l, glm::vec3 v);

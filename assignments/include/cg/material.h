@@ -1,6 +1,6 @@
 #pragma once
-// The parameters of every reflection model of the lecture (DESIGN.md 3.2). Which model
-// a surface uses is the scene's choice; a model reads only the fields it needs.
+// The parameters of every reflection model of the lecture (the models: cg/brdf.h). Which
+// model a surface uses is the scene's choice; a model reads only the fields it needs.
 #include <glm/vec2.hpp>
 #include <glm/vec3.hpp>
 
@@ -8,7 +8,7 @@ namespace cg {
 
 struct Material {
     glm::vec3 ka{0.0f};        // ambient reflectance
-    glm::vec3 kd{0.5f};        // diffuse reflectance (albedo of the Lambert term)
+    glm::vec3 kd{0.5f};        // diffuse reflectance: the albedo ρ_d of the Lambert term (f_r = kd/π)
     glm::vec3 ks{0.0f};        // specular reflectance
     float shininess = 32.0f;   // Phong / Blinn-Phong exponent s, 0 to 1e6
     float roughness = 0.3f;    // Beckmann RMS slope m, 1e-4 to 1

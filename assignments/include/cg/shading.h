@@ -3,7 +3,7 @@
 // GLSL (assignments/shaders/*.vert, *.frag, shading.glsl); a3_shading/HANDOUT.md shows
 // which function runs where, like a vertex and a fragment shader.
 //
-// Conventions (DESIGN.md 3.1): world space, unit n, l, v pointing away from the surface.
+// Conventions: world space, unit n, l, v pointing away from the surface (l towards the light).
 // A point light of radiant intensity I at distance d gives the irradiance E = I / d² on a
 // surface facing it; a directional light gives E as it is.
 #include "cg/material.h"
@@ -83,7 +83,8 @@ glm::vec3 evaluateBrdf(ReflectionModel model, const Material& m, glm::vec3 n, gl
 glm::vec3 illuminate(const ShadingUniforms& u, glm::vec3 position, glm::vec3 n);
 
 // A3T2: flat shading: one colour per triangle, the illumination at its centroid with its
-// face normal. p0, p1, p2 are its corners in object space, counter-clockwise.
+// face normal (not at one of its vertices, as OpenGL's flat interpolation would). p0, p1,
+// p2 are its corners in object space, counter-clockwise.
 glm::vec3 flatColour(const ShadingUniforms& u, glm::vec3 p0, glm::vec3 p1, glm::vec3 p2);
 
 // A3T3: Gouraud shading's vertex stage: the illumination at the vertex, in colour (the

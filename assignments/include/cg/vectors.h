@@ -1,9 +1,9 @@
 #pragma once
 // Assignment 1: the vectors of the reflection models.
 //
-// Conventions (DESIGN.md 3.1, the lecture's notation): right-handed world space;
-// n, l, v are unit vectors pointing AWAY from the surface point: the normal N, the
-// direction towards the light L, the direction towards the viewer V.
+// Conventions: right-handed world space; n, l, v are unit vectors pointing AWAY from the
+// surface point: the normal N, the direction towards the light L (the lecture writes I),
+// the direction towards the viewer V. a1_vectors/HANDOUT.md has each formula's slide.
 #include <glm/vec3.hpp>
 
 namespace cg {

@@ -1,4 +1,4 @@
-// The material of DESIGN.md 3.2, as the C++ struct cg::Material.
+// The material, as the C++ struct cg::Material (assignments/include/cg/material.h).
 struct Material {
     vec3 ka;          // ambient reflectance
     vec3 kd;          // diffuse reflectance

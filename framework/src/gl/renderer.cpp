@@ -168,7 +168,7 @@ const SceneRenderer::Program& SceneRenderer::program(const Scene& scene, const S
     return *(programs_[key] = std::move(compiled));
 }
 
-// Only what the shading mode reads is uploaded (DESIGN.md §5): positions and normals,
+// Only what the shading mode reads is uploaded: positions and normals,
 // indexed, for Gouraud, Phong and the mirror; for flat shading each triangle's own three
 // vertices with its face normal and centroid (the vertex stage lights the centroid).
 const SceneRenderer::GpuMesh& SceneRenderer::mesh(const std::shared_ptr<const Mesh>& source, bool perTriangle) {

@@ -32,7 +32,7 @@ private:
 
 struct RendererOptions {
     // Compile each program for what the scene uses: its reflection model, its light
-    // counts (DESIGN.md §5). false: one "uber-shader" per shading mode that carries every
+    // counts (a scene pays only for what it uses). false: one "uber-shader" per shading mode that carries every
     // model and up to kMaxDynamicLights lights of each kind, chosen by uniforms at run
     // time (what bench/ compares against).
     bool specialize = true;

@@ -12,7 +12,7 @@
 //   mirror   (assignment 1) the framework's stages, with the module's reflection()
 //
 // The routine is chosen per object, outside the pixel loop, and the rasterizer
-// interpolates only the attributes the mode uses (DESIGN.md §5).
+// interpolates only the attributes the mode uses (a scene pays only for what it uses).
 #include "cg/course.h"
 #include "cg/image.h"
 #include "cg/raster/rasterizer.h"

@@ -11,6 +11,7 @@ add_library(cg_grader STATIC
   src/probes.cpp
   src/probes_a1.cpp
   src/probes_a2.cpp
+  src/probes_a3.cpp
   src/property_test.cpp
   src/protocol.cpp
   src/report.cpp

@@ -17,7 +17,7 @@ using Catch::Matchers::Contains;
 using namespace cg::grader;
 
 TEST_CASE("every probe makes inputs of its own width, and its suspects answer finitely", "[probes]") {
-    REQUIRE(allProbes().size() == 16);
+    REQUIRE(allProbes().size() == 21);
     for (const Probe& probe : allProbes()) {
         INFO(probe.function);
         Rng rng(3);

@@ -65,6 +65,7 @@ const std::vector<Probe>& allProbes() {
     static const std::vector<Probe> probes = [] {
         std::vector<Probe> all = assignment1Probes();
         for (Probe& p : assignment2Probes()) all.push_back(std::move(p));
+        for (Probe& p : assignment3Probes()) all.push_back(std::move(p));
         return all;
     }();
     return probes;

@@ -62,6 +62,7 @@ const std::vector<Probe>& allProbes();
 // Per assignment (probes_a1.cpp, ...).
 std::vector<Probe> assignment1Probes();
 std::vector<Probe> assignment2Probes();
+std::vector<Probe> assignment3Probes();
 
 // A Material as probe inputs: the fields of cg::Material in order (19 floats), of which
 // those named in `shown` are printed.

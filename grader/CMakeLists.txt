@@ -4,6 +4,7 @@ add_library(cg_grader STATIC
   src/albedo.cpp
   src/child.cpp
   src/grading.cpp
+  src/image_explain.cpp
   src/image_test.cpp
   src/lobe.cpp
   src/numeric.cpp
@@ -12,6 +13,7 @@ add_library(cg_grader STATIC
   src/probes_a1.cpp
   src/probes_a2.cpp
   src/probes_a3.cpp
+  src/probes_a3_glsl.cpp
   src/property_test.cpp
   src/protocol.cpp
   src/report.cpp
@@ -29,7 +31,7 @@ add_executable(cg-grade src/grade_main.cpp)
 target_link_libraries(cg-grade PRIVATE cg_grader CLI11::CLI11)
 cg_warnings(cg-grade)
 
-add_executable(cg-grade-worker src/worker_main.cpp src/worker_glsl.cpp)
+add_executable(cg-grade-worker src/worker_main.cpp src/worker_glsl.cpp src/glsl_stage.cpp)
 target_link_libraries(cg-grade-worker PRIVATE cg_grader)
 cg_warnings(cg-grade-worker)
 # cg-grade runs the worker; building one builds the other.

@@ -62,9 +62,17 @@ cg_add_catch_test(test_child)
 target_link_libraries(test_child PRIVATE cg_grader)
 cg_add_catch_test(test_probes)
 target_link_libraries(test_probes PRIVATE cg_grader)
-target_sources(test_probes PRIVATE "${CMAKE_SOURCE_DIR}/grader/src/worker_glsl.cpp")
+target_sources(test_probes PRIVATE "${CMAKE_SOURCE_DIR}/grader/src/worker_glsl.cpp"
+                                   "${CMAKE_SOURCE_DIR}/grader/src/glsl_stage.cpp")
+cg_add_catch_test(test_glsl_stage)
+target_link_libraries(test_glsl_stage PRIVATE cg_grader)
+target_sources(test_glsl_stage PRIVATE "${CMAKE_SOURCE_DIR}/grader/src/glsl_stage.cpp")
+add_dependencies(test_glsl_stage cg_course_solution)
 cg_add_catch_test(test_numeric)
 target_link_libraries(test_numeric PRIVATE cg_grader)
+cg_add_catch_test(test_probes_a3)
+target_link_libraries(test_probes_a3 PRIVATE cg_grader)
+add_dependencies(test_probes_a3 cg-grade cg_course_solution cg_course_stubs)
 cg_add_catch_test(test_grading)
 add_dependencies(test_grading cg-grade cg_course cg_course_stubs cg_course_solution
   cg_course_segfault_reflection cg_course_hostile_a1 cg_course_alt_correct)
@@ -73,6 +81,6 @@ cg_add_catch_test(test_raster)
 
 # Issue-5 areas, each in its own file (tests/cmake/*.cmake): bad inputs and fuzzing,
 # reports, the staff workflow, hostile submissions, the viewer.
-foreach(_area bad_inputs reports staff hostile viewer free_points packaging cage first_run)
+foreach(_area bad_inputs reports staff hostile viewer free_points packaging cage first_run handouts)
   include("${CMAKE_CURRENT_SOURCE_DIR}/cmake/${_area}.cmake" OPTIONAL)
 endforeach()

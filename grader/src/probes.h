@@ -30,6 +30,39 @@ struct Suspect {
     void (*candidate)(const float* in, float* out);
 };
 
+// How a GLSL twin is run: a function of its arguments alone (A1, A2); or one that also
+// reads the framework's uniforms (illuminate), a vertex shader's main() or a fragment
+// shader's main() (assignment 3's stages; grader/src/glsl_stage.h).
+enum class GlslStage { Function, Uniforms, Vertex, Fragment };
+
+// One input of a GLSL stage twin: what the generated shader fills from the probe's input.
+struct GlslField {
+    enum Slot {
+        Local,      // an argument of glslCall, declared in the generated main()
+        Global,     // a uniform of cg/common.glsl, a plain global in probe mode (CG_PROBE)
+        Attribute,  // a vertex attribute of the student's vertex shader ("aNormal")
+        Varying,    // an input of the student's fragment shader ("vWorldNormal")
+        Unused,     // an input of the C++ function that the GLSL stage has no way to read
+    };
+    const char* name;  // "uModel", "uMaterial.kd", "uPointLightPosition[0]", "aNormal"
+    const char* type;  // "float", "int", "vec2", "vec3", "vec4", "mat3", "mat4"
+    Slot slot = Global;
+    // Floats it takes: 1 for "float" and "int", 9 for "mat3", 16 for "mat4", n for "vecn".
+    int width() const {
+        const std::string t = type;
+        if (t == "mat3") return 9;
+        if (t == "mat4") return 16;
+        if (t.rfind("vec", 0) == 0) return t[3] - '0';
+        return 1;
+    }
+};
+
+// One output of a vertex stage twin, captured by transform feedback.
+struct GlslOutput {
+    const char* name;  // "gl_Position", "vColour"
+    int width;
+};
+
 struct Probe {
     std::string function;  // "reflection"
     std::string task;      // "A1T1": the CG_TODO tag and the handout's task
@@ -46,7 +79,19 @@ struct Probe {
     // of a Material m). Empty for C++-only functions.
     std::string glslFile;
     std::string glslCall;
-    std::string glslTask;  // the CG_TODO tag of the GLSL version: "A1T5"
+    std::string glslTask;  // the CG_TODO tag of the GLSL version: "A1G1"
+    // Assignment 3's stage twins (glslStage other than Function): glslFile is the student's
+    // shader ("shading.glsl", "flat.vert"), glslCall the call for Uniforms, glslFields
+    // what the shader reads, in order, and glslInputs turns the probe's input into those
+    // floats where the GLSL contract differs (null: the same floats). Vertex twins list
+    // the outputs they capture (widths adding up to outputWidth); a fragment twin answers
+    // its colour output's first outputWidth components; glslAnswer adapts an answer where
+    // the probe's output is not what the shader writes (a normal's direction alone).
+    GlslStage glslStage = GlslStage::Function;
+    std::vector<GlslField> glslFields;
+    void (*glslInputs)(const float* in, float* out) = nullptr;
+    std::vector<GlslOutput> glslOutputs;
+    void (*glslAnswer)(float* out) = nullptr;  // one GLSL answer made the probe's output (null: as it is)
     // The contract functions it calls: when their tests fail, its failure may be theirs.
     std::vector<std::string> dependsOn;
 
@@ -63,6 +108,9 @@ const std::vector<Probe>& allProbes();
 std::vector<Probe> assignment1Probes();
 std::vector<Probe> assignment2Probes();
 std::vector<Probe> assignment3Probes();
+// The GLSL twin of an assignment 3 probe, by its function (probes_a3_glsl.cpp); others
+// are left as they are.
+void describeA3GlslTwin(Probe& probe);
 
 // A Material as probe inputs: the fields of cg::Material in order (19 floats), of which
 // those named in `shown` are printed.

@@ -22,7 +22,7 @@ vec3 cgWardTangent(vec3 n) {
     return normalize(t);
 }
 
-#ifdef CG_DYNAMIC
+#if defined(CG_DYNAMIC) && !defined(CG_PROBE)  // the grader's probes declare it in cg/common.glsl
 uniform int uReflectionModel;
 #endif
 

@@ -1,0 +1,313 @@
+// The GLSL stage harness (grader/src/glsl_stage.h) on hand-made probes: the solution's
+// shading.glsl, flat.vert, gouraud.vert, phong.vert and phong.frag agree with the C++
+// solution on seeded inputs, the stubs report their CG_TODO at file:line, and a compile
+// error in a student's file is reported there.
+#include "cg/course.h"
+#include "cg/gl/context.h"
+#include "cg/runtime_config.h"
+#include "glsl_stage.h"
+#include "test_support.h"
+
+#include <catch2/catch.hpp>
+#include <filesystem>
+#include <glm/glm.hpp>
+#include <glm/gtc/matrix_transform.hpp>
+#include <glm/gtc/type_ptr.hpp>
+
+using namespace cg::grader;
+using Catch::Matchers::Contains;
+
+namespace {
+
+namespace fs = std::filesystem;
+
+// The uniforms of cg/common.glsl as the probes pack them, after two vec3 of the stage's own
+// (position and normal, or for flat shading the triangle's three corners: 9 floats).
+std::vector<GlslField> uniformFields() {
+    return {{"uCameraPosition", "vec3"},
+            {"uAmbient", "vec3"},
+            {"uMaterial.ka", "vec3"},
+            {"uMaterial.kd", "vec3"},
+            {"uMaterial.ks", "vec3"},
+            {"uMaterial.shininess", "float"},
+            {"uMaterial.roughness", "float"},
+            {"uMaterial.eta", "vec3"},
+            {"uMaterial.k", "vec3"},
+            {"uMaterial.alpha", "vec2"},
+            {"uReflectionModel", "int"},
+            {"uPointLightCount", "int"},
+            {"uPointLightPosition[0]", "vec3"},
+            {"uPointLightIntensity[0]", "vec3"},
+            {"uPointLightPosition[1]", "vec3"},
+            {"uPointLightIntensity[1]", "vec3"},
+            {"uDirLightCount", "int"},
+            {"uDirLightDirection[0]", "vec3"},
+            {"uDirLightIrradiance[0]", "vec3"},
+            {"uModel", "mat4"},
+            {"uNormalMatrix", "mat3"},
+            {"uViewProjection", "mat4"}};
+}
+constexpr int kUniformWidth = 87;
+
+struct Uniforms {
+    cg::PointLight points[2];
+    cg::DirectionalLight directional[1];
+    cg::ShadingUniforms u;
+};
+
+glm::vec3 v3(const float* p) { return {p[0], p[1], p[2]}; }
+
+// The C++ uniforms of the packed block at `g`.
+Uniforms uniformsAt(const float* g) {
+    Uniforms s;
+    s.u.eye = v3(g);
+    s.u.ambient = v3(g + 3);
+    s.u.material = materialAt(g + 6);
+    s.u.reflectionModel = static_cast<cg::ReflectionModel>(static_cast<int>(g[25]));
+    s.u.pointLightCount = static_cast<int>(g[26]);
+    for (int k = 0; k < 2; ++k) s.points[k] = {v3(g + 27 + 6 * k), v3(g + 30 + 6 * k)};
+    s.u.directionalLightCount = static_cast<int>(g[39]);
+    s.directional[0] = {v3(g + 40), v3(g + 43)};
+    s.u.model = glm::make_mat4(g + 46);
+    s.u.normalMatrix = glm::make_mat3(g + 62);
+    s.u.viewProjection = glm::make_mat4(g + 71);
+    s.u.pointLights = s.points;
+    s.u.directionalLights = s.directional;
+    return s;
+}
+
+void push(std::vector<float>& out, glm::vec3 v) { out.insert(out.end(), {v.x, v.y, v.z}); }
+
+// `count` inputs: `own` floats of the stage (a point near the origin and a unit normal,
+// or three corners), then the uniforms: up to two point lights and one directional, every
+// reflection model, a model matrix with a non-uniform scale.
+std::vector<float> randomInputs(int count, int own, unsigned seed) {
+    cg::grader::Rng rng(seed);
+    std::vector<float> in;
+    for (int i = 0; i < count; ++i) {
+        for (int k = 0; k < own / 3; ++k) push(in, k == 1 && own == 6 ? rng.unitVector() : 0.5f * rng.unitVector());
+        const glm::vec3 eye = 4.0f * rng.unitVector();
+        push(in, eye);
+        push(in, glm::vec3(rng.uniform(0, 0.3f), rng.uniform(0, 0.3f), rng.uniform(0, 0.3f)));
+        cg::Material m;
+        m.ka = glm::vec3(rng.uniform(0, 1), rng.uniform(0, 1), rng.uniform(0, 1));
+        m.kd = glm::vec3(rng.uniform(0, 1), rng.uniform(0, 1), rng.uniform(0, 1));
+        m.ks = glm::vec3(rng.uniform(0, 1), rng.uniform(0, 1), rng.uniform(0, 1));
+        m.shininess = rng.uniform(1, 60);
+        m.roughness = rng.uniform(0.1f, 0.6f);
+        m.eta = glm::vec3(rng.uniform(1.2f, 2.5f));
+        m.k = glm::vec3(rng.uniform(0, 3));
+        m.alpha = glm::vec2(rng.uniform(0.1f, 0.5f), rng.uniform(0.1f, 0.5f));
+        appendMaterial(m, in);
+        in.push_back(static_cast<float>(i % 7));
+        in.push_back(static_cast<float>(i % 3));
+        for (int k = 0; k < 2; ++k) {
+            push(in, rng.uniform(1.5f, 4) * rng.unitVector());
+            push(in, glm::vec3(rng.uniform(0, 5)));
+        }
+        in.push_back(static_cast<float>((i / 3) % 2));
+        push(in, rng.unitVector());
+        push(in, glm::vec3(rng.uniform(0, 2)));
+        glm::mat4 model = glm::translate(glm::mat4(1.0f), 0.3f * rng.unitVector());
+        model = glm::rotate(model, rng.uniform(0, 6), rng.unitVector());
+        model = glm::scale(model, glm::vec3(rng.uniform(0.5f, 2), rng.uniform(0.5f, 2), rng.uniform(0.5f, 2)));
+        const glm::mat3 normalMatrix = glm::transpose(glm::inverse(glm::mat3(model)));
+        const glm::mat4 viewProjection = glm::perspective(0.8f, 1.5f, 0.1f, 20.0f) *
+                                         glm::lookAt(eye, glm::vec3(0.0f), glm::vec3(0.0f, 1.0f, 0.0f));
+        in.insert(in.end(), glm::value_ptr(model), glm::value_ptr(model) + 16);
+        in.insert(in.end(), glm::value_ptr(normalMatrix), glm::value_ptr(normalMatrix) + 9);
+        in.insert(in.end(), glm::value_ptr(viewProjection), glm::value_ptr(viewProjection) + 16);
+    }
+    return in;
+}
+
+Probe stageProbe(GlslStage stage, const char* file, std::vector<GlslField> own, int outputWidth) {
+    Probe p;
+    p.function = file;
+    p.glslFile = file;
+    p.glslStage = stage;
+    p.outputWidth = outputWidth;
+    int ownWidth = 0;
+    for (const GlslField& f : own) ownWidth += f.width();
+    p.fields = {{"own", ownWidth}, {"uniforms", kUniformWidth}};
+    p.glslFields = own;
+    for (const GlslField& f : uniformFields()) p.glslFields.push_back(f);
+    return p;
+}
+
+// flat.vert's attributes from the triangle's corners: the first corner, the face normal
+// and the centroid (object space).
+void flatInputs(const float* in, float* out) {
+    const glm::vec3 p0 = v3(in), p1 = v3(in + 3), p2 = v3(in + 6);
+    const glm::vec3 n = glm::normalize(glm::cross(p1 - p0, p2 - p0)), c = (p0 + p1 + p2) / 3.0f;
+    const float own[9] = {p0.x, p0.y, p0.z, n.x, n.y, n.z, c.x, c.y, c.z};
+    std::copy(own, own + 9, out);
+    std::copy(in + 9, in + 9 + kUniformWidth, out + 9);
+}
+
+cg::gl::ShaderLibrary library(const std::string& studentDir) {
+    std::set<std::string> names;
+    for (const std::string& f : cg::test::studentFiles()) {
+        if (f.rfind("shaders/", 0) == 0) names.insert(f.substr(8));
+    }
+    std::vector<std::string> dirs;
+    if (!studentDir.empty()) dirs.push_back(studentDir);
+    return cg::gl::ShaderLibrary(dirs, cg::test::sourcePath("assignments/shaders"),
+                                 cg::test::sourcePath("framework/shaders"), names);
+}
+
+std::string solutionShaders() { return cg::test::sourcePath("solutions/shaders"); }
+
+const cg::CourseModule& solution() {
+    static const cg::CourseModule module = cg::CourseModule::load(
+        cg::RuntimeConfig::loadFile(std::string(CG_TEST_BINARY_DIR) + "/cg-config.json").module("solution").library);
+    return module;
+}
+
+void compare(const std::vector<float>& gpu, const std::vector<float>& cpu, int width, const std::vector<float>& in,
+             int inputWidth) {
+    REQUIRE(gpu.size() == cpu.size());
+    int bad = 0;
+    for (size_t i = 0; i < cpu.size(); ++i) {
+        if (!(std::abs(gpu[i] - cpu[i]) <= 2e-3f * std::abs(cpu[i]) + 1e-4f)) {
+            if (++bad <= 3) {
+                const size_t input = i / static_cast<size_t>(width);
+                UNSCOPED_INFO("input " << input << " component " << i % static_cast<size_t>(width) << ": GLSL "
+                                       << gpu[i] << ", C++ " << cpu[i] << " (model "
+                                       << in[input * static_cast<size_t>(inputWidth) + static_cast<size_t>(inputWidth - kUniformWidth + 25)]
+                                       << ")");
+            }
+        }
+    }
+    CHECK(bad == 0);
+}
+
+bool haveGl() {
+    std::string why;
+    if (cg::test::headlessGl(&why)) return true;
+    WARN("skipped: " << why);
+    return false;
+}
+
+constexpr int kCount = 300;
+
+}  // namespace
+
+TEST_CASE("the GLSL stage harness runs the solution's shaders as the C++ solution computes them",
+          "[glsl-stage][gl]") {
+    if (!haveGl() || !fs::is_directory(solutionShaders())) return;
+    auto context = cg::gl::OffscreenContext::create();
+    const cg::gl::ShaderLibrary shaders = library(solutionShaders());
+    const cg::CourseApi& api = solution().api();
+    std::vector<cg::gl::GlslTodo> todos;
+
+    SECTION("illuminate in shading.glsl, with the uniforms as globals") {
+        Probe p = stageProbe(GlslStage::Uniforms, "shading.glsl",
+                             {{"position", "vec3", GlslField::Local}, {"n", "vec3", GlslField::Local}}, 3);
+        p.glslCall = "illuminate(position, n)";
+        const std::vector<float> in = randomInputs(kCount, 6, 11);
+        std::vector<float> cpu;
+        for (int i = 0; i < kCount; ++i) {
+            const float* x = &in[static_cast<size_t>(i * p.inputWidth())];
+            const Uniforms s = uniformsAt(x + 6);
+            push(cpu, api.illuminate(s.u, v3(x), v3(x + 3)));
+        }
+        compare(evaluateGlslStage(p, in.data(), kCount, shaders, todos), cpu, 3, in, p.inputWidth());
+    }
+    SECTION("flat.vert's colour, from the corners made attributes") {
+        Probe p = stageProbe(GlslStage::Vertex, "flat.vert",
+                             {{"aPosition", "vec3", GlslField::Attribute},
+                              {"aFaceNormal", "vec3", GlslField::Attribute},
+                              {"aCentroid", "vec3", GlslField::Attribute}},
+                             7);
+        p.glslInputs = flatInputs;
+        p.glslOutputs = {{"gl_Position", 4}, {"vColour", 3}};
+        const std::vector<float> in = randomInputs(kCount, 9, 12);
+        std::vector<float> cpu;
+        for (int i = 0; i < kCount; ++i) {
+            const float* x = &in[static_cast<size_t>(i * p.inputWidth())];
+            const Uniforms s = uniformsAt(x + 9);
+            const glm::vec4 clip = s.u.viewProjection * s.u.model * glm::vec4(v3(x), 1.0f);
+            cpu.insert(cpu.end(), {clip.x, clip.y, clip.z, clip.w});
+            push(cpu, api.flatColour(s.u, v3(x), v3(x + 3), v3(x + 6)));
+        }
+        compare(evaluateGlslStage(p, in.data(), kCount, shaders, todos), cpu, 7, in, p.inputWidth());
+    }
+    SECTION("gouraud.vert and phong.vert, each output captured") {
+        for (const char* file : {"gouraud.vert", "phong.vert"}) {
+            INFO(file);
+            const bool gouraud = std::string(file) == "gouraud.vert";
+            Probe p = stageProbe(GlslStage::Vertex, file,
+                                 {{"aPosition", "vec3", GlslField::Attribute}, {"aNormal", "vec3", GlslField::Attribute}},
+                                 gouraud ? 7 : 10);
+            p.glslOutputs = gouraud ? std::vector<GlslOutput>{{"gl_Position", 4}, {"vColour", 3}}
+                                    : std::vector<GlslOutput>{{"gl_Position", 4}, {"vWorldPosition", 3}, {"vWorldNormal", 3}};
+            const std::vector<float> in = randomInputs(kCount, 6, 13);
+            std::vector<float> cpu;
+            for (int i = 0; i < kCount; ++i) {
+                const float* x = &in[static_cast<size_t>(i * p.inputWidth())];
+                const Uniforms s = uniformsAt(x + 6);
+                const cg::Varyings v = (gouraud ? api.gouraudVertex : api.phongVertex)(s.u, {v3(x), v3(x + 3)});
+                cpu.insert(cpu.end(), {v.clipPosition.x, v.clipPosition.y, v.clipPosition.z, v.clipPosition.w});
+                if (gouraud) {
+                    push(cpu, v.colour);
+                } else {
+                    push(cpu, v.worldPosition);
+                    push(cpu, v.worldNormal);
+                }
+            }
+            compare(evaluateGlslStage(p, in.data(), kCount, shaders, todos), cpu, p.outputWidth, in, p.inputWidth());
+        }
+    }
+    SECTION("phong.frag's colour, from the varyings of a generated vertex shader") {
+        Probe p = stageProbe(GlslStage::Fragment, "phong.frag",
+                             {{"vWorldPosition", "vec3", GlslField::Varying}, {"vWorldNormal", "vec3", GlslField::Varying}},
+                             3);
+        std::vector<float> in = randomInputs(kCount, 6, 14);
+        std::vector<float> cpu;
+        for (int i = 0; i < kCount; ++i) {
+            float* x = &in[static_cast<size_t>(i * p.inputWidth())];
+            for (int c = 3; c < 6; ++c) x[c] *= 0.5f + 0.01f * static_cast<float>(i % 100);  // not unit: interpolated
+            const Uniforms s = uniformsAt(x + 6);
+            cg::Varyings v;
+            v.worldPosition = v3(x);
+            v.worldNormal = v3(x + 3);
+            push(cpu, api.phongFragment(s.u, v));
+        }
+        compare(evaluateGlslStage(p, in.data(), kCount, shaders, todos), cpu, 3, in, p.inputWidth());
+    }
+    CHECK(todos.empty());
+}
+
+TEST_CASE("the GLSL stage harness reports the stubs' CG_TODO at their file and line", "[glsl-stage][gl]") {
+    if (!haveGl()) return;
+    auto context = cg::gl::OffscreenContext::create();
+    const cg::gl::ShaderLibrary stubs = library("");
+    Probe illuminate = stageProbe(GlslStage::Uniforms, "shading.glsl",
+                                  {{"position", "vec3", GlslField::Local}, {"n", "vec3", GlslField::Local}}, 3);
+    illuminate.glslCall = "illuminate(position, n)";
+    Probe fragment = stageProbe(GlslStage::Fragment, "phong.frag",
+                                {{"vWorldPosition", "vec3", GlslField::Varying}, {"vWorldNormal", "vec3", GlslField::Varying}},
+                                3);
+    Probe vertex = stageProbe(GlslStage::Vertex, "phong.vert",
+                              {{"aPosition", "vec3", GlslField::Attribute}, {"aNormal", "vec3", GlslField::Attribute}}, 10);
+    vertex.glslOutputs = {{"gl_Position", 4}, {"vWorldPosition", 3}, {"vWorldNormal", 3}};
+    const std::vector<float> in = randomInputs(4, 6, 15);
+    for (const Probe* p : {&illuminate, &fragment, &vertex}) {
+        INFO(p->glslFile);
+        std::vector<cg::gl::GlslTodo> todos;
+        const std::vector<float> out = evaluateGlslStage(*p, in.data(), 4, stubs, todos);
+        CHECK(out.size() == static_cast<size_t>(4 * p->outputWidth));
+        const std::string stub = cg::test::readText(cg::test::sourcePath("assignments/shaders/" + p->glslFile));
+        const std::string tag = p->glslFile == "shading.glsl" ? "A3G1" : "A3G4";
+        // The stub's own CG_TODO line, found in its text.
+        const size_t at = stub.find("CG_TODO(" + tag + ")");
+        REQUIRE(at != std::string::npos);
+        const int line = 1 + static_cast<int>(std::count(stub.begin(), stub.begin() + static_cast<long>(at), '\n'));
+        bool found = false;
+        for (const cg::gl::GlslTodo& t : todos) {
+            found = found || (t.tag == tag && fs::path(t.file).filename() == p->glslFile && t.line == line);
+        }
+        CHECK(found);
+    }
+}

@@ -14,14 +14,14 @@
 
 namespace cg {
 
-// A2T1: lambert. The ideal diffuse BRDF; 0 unless light and viewer are both above the surface.
+// A2T1: lambert. The ideal diffuse BRDF (m.kd is the albedo); 0 unless l and v are both above the surface.
 glm::vec3 lambert(const Material& m, glm::vec3 n, glm::vec3 l, glm::vec3 v) {
     CG_TODO("A2T1");
     (void)m, (void)n, (void)l, (void)v;
     return glm::vec3(0.0f);
 }
 
-// A2T2: phong. Phong's specular lobe around the mirror direction, as a BRDF.
+// A2T2: phong. Phong's lobe around the mirror direction as the BRDF itself (the reciprocal form).
 glm::vec3 phong(const Material& m, glm::vec3 n, glm::vec3 l, glm::vec3 v) {
     CG_TODO("A2T2");
     (void)m, (void)n, (void)l, (void)v;

@@ -3,9 +3,11 @@
 // layout for all five, so that the GLSL twins can read the same references) and its own
 // arguments.
 //
-// The suspects recompute the illumination in the parent with one mistake each. They model
-// the Lambert and Blinn-Phong materials (nine inputs in ten); at a Cook-Torrance input a
-// suspect answers NaN, which matches nothing, so it never claims what it cannot check.
+// The suspects recompute the illumination in the parent with one mistake each, so the
+// materials are those whose BRDF is a line here: Lambert, Phong and Blinn-Phong (with
+// their Lambertian part, as evaluateBrdf gives them). Cook-Torrance is left to the image
+// tests (A3.metals): what these tests check, the sum over the lights and the stages
+// around it, does not depend on the model.
 #include "probes.h"
 
 #include <algorithm>
@@ -159,9 +161,9 @@ ProbeInput packInput(const Packed& p, std::initializer_list<glm::vec3> arguments
 
 // "Blinn-Phong, 2 point lights, 1 directional light": what a random input is, at a glance.
 std::string describeLights(const Packed& p) {
-    const char* model = p.reflectionModel == ReflectionModel::Lambert      ? "Lambert"
-                        : p.reflectionModel == ReflectionModel::BlinnPhong ? "Blinn-Phong"
-                                                                           : "Cook-Torrance";
+    const char* model = p.reflectionModel == ReflectionModel::Lambert ? "Lambert"
+                        : p.reflectionModel == ReflectionModel::Phong ? "Phong"
+                                                                      : "Blinn-Phong";
     auto lights = [](int n, const char* kind) {
         return std::to_string(n) + " " + kind + (n == 1 ? " light" : " lights");
     };
@@ -191,16 +193,16 @@ glm::mat4 cameraAt(glm::vec3 eye) {
            glm::lookAt(eye, glm::vec3(0.0f), glm::vec3(0.0f, 1.0f, 0.0f));
 }
 
-// Index i of a batch: one input in ten is Cook-Torrance, the others Lambert or Blinn-Phong.
-Packed randomUniforms(Rng& rng, int i) {
+Packed randomUniforms(Rng& rng) {
     Packed p;
     p.setModel(randomModel(rng));
     p.eye = rng.unitVector() * rng.uniform(3.0f, 8.0f);
     if (std::fabs(p.eye.x) + std::fabs(p.eye.z) < 0.5f) p.eye.x += 1.0f;  // lookAt needs eye - centre off the y axis
     p.viewProjection = cameraAt(p.eye);
-    p.reflectionModel = i % 10 == 5 ? ReflectionModel::CookTorrance
-                        : rng.uniform() < 0.45f ? ReflectionModel::Lambert
-                                                : ReflectionModel::BlinnPhong;
+    const float model = rng.uniform();
+    p.reflectionModel = model < 0.35f ? ReflectionModel::Lambert
+                        : model < 0.55f ? ReflectionModel::Phong
+                                        : ReflectionModel::BlinnPhong;
     Material& m = p.material;
     m.ka = uniform3(rng, 0.0f, 1.0f);
     m.kd = uniform3(rng, 0.0f, 1.0f);
@@ -214,7 +216,7 @@ Packed randomUniforms(Rng& rng, int i) {
     const float u = rng.uniform();
     p.pointLightCount = u < 0.1f ? 0 : u < 0.55f ? 1 : 2;
     for (PointLight& l : p.pointLights) {
-        l.position = rng.unitVector() * rng.uniform(1.5f, 10.0f);
+        l.position = rng.unitVector() * rng.uniform(3.0f, 10.0f);  // d >= 1.2 from every surface point
         l.intensity = uniform3(rng, 0.0f, 20.0f);
     }
     p.directionalLightCount = rng.uniform() < 0.6f ? 1 : 0;
@@ -259,17 +261,16 @@ glm::vec3 halfVector(glm::vec3 l, glm::vec3 v) {
     return length >= 1e-6f ? s / length : glm::vec3(0.0f);
 }
 
-// The framework's evaluateBrdf with the solution's A2 functions, for Lambert and
-// Blinn-Phong; NaN otherwise (see the top of the file).
+// The framework's evaluateBrdf with the solution's A2 functions, for the models the
+// random inputs use (see the top of the file).
 glm::vec3 brdf(const Packed& p, glm::vec3 n, glm::vec3 l, glm::vec3 v, bool guarded) {
     if (guarded && !(glm::dot(n, l) > 0.0f && glm::dot(n, v) > 0.0f)) return glm::vec3(0.0f);
     const Material& m = p.material;
     const glm::vec3 diffuse = m.kd / kPi;
     if (p.reflectionModel == ReflectionModel::Lambert) return diffuse;
-    if (p.reflectionModel == ReflectionModel::BlinnPhong) {
-        return diffuse + m.ks * std::pow(std::max(glm::dot(n, halfVector(l, v)), 0.0f), m.shininess);
-    }
-    return glm::vec3(std::nanf(""));
+    const float c = p.reflectionModel == ReflectionModel::Phong ? glm::dot(2.0f * glm::dot(l, n) * n - l, v)
+                                                                : glm::dot(n, halfVector(l, v));
+    return diffuse + m.ks * std::pow(std::max(c, 0.0f), m.shininess);
 }
 
 glm::vec3 shade(const Packed& p, glm::vec3 position, glm::vec3 n, const Mistake& k = {}) {
@@ -308,7 +309,7 @@ template <typename Arguments>
 std::vector<ProbeInput> randomInputs(Rng& rng, int n, Arguments arguments) {
     std::vector<ProbeInput> inputs;
     while (static_cast<int>(inputs.size()) < n) {
-        const Packed p = randomUniforms(rng, static_cast<int>(inputs.size()));
+        const Packed p = randomUniforms(rng);
         glm::vec3 position, normal;
         randomSurface(rng, p, position, normal);
         std::vector<glm::vec3> args;
@@ -545,7 +546,7 @@ std::vector<Probe> assignment3Probes() {
     };
     illuminate.random = illuminateRandom;
     illuminate.extreme = illuminateExtreme;
-    illuminate.dependsOn = {"lambert", "blinnPhong", "halfway", "cookTorrance"};
+    illuminate.dependsOn = {"lambert", "phong", "blinnPhong", "reflection", "halfway"};
 #define CG_ILLUMINATE_SUSPECT(hint, field)                                                         \
     Suspect {                                                                                      \
         hint, [](const float* in, float* out) {                                                    \
@@ -555,7 +556,7 @@ std::vector<Probe> assignment3Probes() {
         }                                                                                          \
     }
     illuminate.suspects = {
-        CG_ILLUMINATE_SUSPECT("the light vector is not normalized: l = (light position - position) / d",
+        CG_ILLUMINATE_SUSPECT("the light vector is not normalized: divide the vector to the light by its length d",
                               lightNotNormalized),
         CG_ILLUMINATE_SUSPECT("a point light's irradiance is I / d^2: the 1/d^2 is missing", noInverseSquare),
         CG_ILLUMINATE_SUSPECT("lights behind the surface (N.L < 0) subtract light: clamp with max(N.L, 0) "

@@ -3,6 +3,7 @@
 #include "grade_support.h"
 #include "test_support.h"
 
+#include <algorithm>
 #include <catch2/catch.hpp>
 #include <map>
 #include <nlohmann/json.hpp>
@@ -23,15 +24,27 @@ TEST_CASE("every seeded bug loses points in the tests that name it, with the lik
             INFO(g.output);
             REQUIRE(g.exitCode == 0);
             std::map<std::string, nlohmann::json> byId = g.staffById;
+            // Optional: "hint_in" {test id: text} for hints in other tests than the first,
+            // "not_hint" (a text or a list): a wrong claim none of its tests may make.
+            const nlohmann::json hintIn = mutant.value("hint_in", nlohmann::json::object());
+            nlohmann::json notHints = mutant.value("not_hint", nlohmann::json::array());
+            if (notHints.is_string()) notHints = nlohmann::json::array({notHints});
             bool first = true;
             for (const nlohmann::json& idJson : mutant["fails"]) {
                 const std::string id = idJson;
                 INFO("test " << id);
                 REQUIRE(byId.count(id) == 1);
+                const std::string output = byId[id]["output"].get<std::string>();
                 CHECK(byId[id]["score"].get<double>() < byId[id]["max_score"].get<double>());
                 CHECK(byId[id]["extra_data"]["result"] != "not implemented");
-                if (first) CHECK_THAT(byId[id]["output"].get<std::string>(), Contains(mutant["hint"].get<std::string>()));
+                if (first) CHECK_THAT(output, Contains(mutant["hint"].get<std::string>()));
+                if (hintIn.contains(id)) CHECK_THAT(output, Contains(hintIn[id].get<std::string>()));
+                for (const nlohmann::json& wrong : notHints) CHECK_THAT(output, !Contains(wrong.get<std::string>()));
                 first = false;
+            }
+            for (const auto& [id, text] : hintIn.items()) {
+                INFO("hint_in names " << id << ", which is not in \"fails\"");
+                CHECK(std::find(mutant["fails"].begin(), mutant["fails"].end(), id) != mutant["fails"].end());
             }
         }
     }

@@ -109,6 +109,42 @@ TEST_CASE("extreme cases are listed by name", "[numeric]") {
     CHECK_THAT(r.summary, Contains("extreme cases"));
 }
 
+TEST_CASE("a likely cause is named only on strong evidence", "[numeric]") {
+    const Probe& reflection = findProbe("reflection");
+    const NumericReference ref = makeReference(reflection, 200, reflectionOracle);
+    // One sign error among 200 right answers: the flipped-sign suspect explains the only
+    // wrong answer, but disagrees with the 199 others where it would differ.
+    std::vector<float> once = ref.expected;
+    for (int k = 0; k < 3; ++k) once[3 * 11 + k] = -once[3 * 11 + k];
+    TestResult r;
+    scoreNumeric(reflection, ref, once, Tolerance{}, false, r);
+    CHECK(r.status == Status::Failed);
+    CHECK_THAT(r.details, !Contains("likely cause"));
+    CHECK_FALSE(r.metrics.contains("likely_cause"));
+
+    // An unguarded halfway, NaN where L + V vanishes: a suspect that predicts the NaN is
+    // named, in place of the generic advice about NaN.
+    const Probe& halfway = findProbe("halfway");
+    NumericReference extreme;
+    extreme.function = "halfway";
+    std::vector<float> unguarded;
+    for (const ProbeInput& in : halfway.extreme()) {
+        extreme.inputs.insert(extreme.inputs.end(), in.values.begin(), in.values.end());
+        extreme.labels.push_back(in.label);
+        const glm::vec3 s = glm::vec3(in.values[0], in.values[1], in.values[2]) +
+                            glm::vec3(in.values[3], in.values[4], in.values[5]);
+        const glm::vec3 h = glm::length(s) < 1e-6f ? glm::vec3(0) : s / glm::length(s);
+        extreme.expected.insert(extreme.expected.end(), {h.x, h.y, h.z});
+        const glm::vec3 u = s / glm::length(s);
+        unguarded.insert(unguarded.end(), {u.x, u.y, u.z});
+    }
+    TestResult nan;
+    scoreNumeric(halfway, extreme, unguarded, Tolerance{1e-4, 1e-5}, true, nan);
+    CHECK(nan.status == Status::Failed);
+    CHECK_THAT(nan.details, Contains("likely cause: no guard for L = -V"));
+    CHECK_THAT(nan.details, !Contains("guard the degenerate case"));
+}
+
 TEST_CASE("references round-trip every float exactly", "[numeric]") {
     const Probe& probe = findProbe("reflection");
     const NumericReference ref = makeReference(probe, 100, reflectionOracle);
@@ -166,7 +202,7 @@ TEST_CASE("tests are selected by id prefix and glob, and a pattern that matches 
     const auto a1t1 = rubric.select("A1T1");
     REQUIRE(a1t1.size() == 2);
     CHECK(a1t1[0]->id == "A1T1.reflection.random");
-    CHECK(rubric.select("A1*extreme").size() == 4);
+    CHECK(rubric.select("A1*extreme").size() == 6);  // four in C++, two in GLSL
     CHECK(rubric.select("a1t2, A1T3").size() == 4);
     CHECK_THROWS_WITH(rubric.select("A9"), Contains("no test matches \"A9\""));
 }

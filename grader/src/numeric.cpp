@@ -41,6 +41,61 @@ bool withinTolerance(float actual, float expected, const Tolerance& tolerance) {
     return errorRatio(actual, expected, tolerance) <= 1.0;
 }
 
+namespace {
+
+// Whether `actual` is what `candidate` gives, component by component: within `loose`,
+// or non-finite both (a NaN a suspect predicts is evidence too).
+bool sameAnswer(const float* actual, const float* candidate, int width, const Tolerance& loose) {
+    for (int k = 0; k < width; ++k) {
+        const bool finite = std::isfinite(actual[k]), candidateFinite = std::isfinite(candidate[k]);
+        if (finite != candidateFinite) return false;
+        if (finite && !withinTolerance(actual[k], candidate[k], loose)) return false;
+    }
+    return true;
+}
+
+// The known mistake that explains the wrong answers, or null when the evidence is weak.
+// A suspect is judged only where it differs from the right answer (the inputs that can
+// tell it apart): there the answers must be its own at nearly every input (90%), it must
+// account for nearly all the wrong answers (90%), and every other suspect must explain
+// at most half as many. So a mistake that shows at one extreme case, where several
+// suspects happen to agree with it, names none of them.
+const Suspect* likelyCause(const Probe& probe, const NumericReference& reference, const std::vector<float>& actual,
+                           const Tolerance& tolerance, const std::vector<size_t>& wrong) {
+    Tolerance loose = tolerance;
+    loose.rel = std::max(tolerance.rel * 10.0, 1e-3);
+    loose.abs = std::max(tolerance.abs * 10.0, 1e-4);
+    const int in = probe.inputWidth(), out = probe.outputWidth;
+    std::vector<float> candidate(static_cast<size_t>(out));
+    const Suspect* best = nullptr;
+    size_t bestMatches = 0, runnerUp = 0;
+    for (const Suspect& suspect : probe.suspects) {
+        size_t telling = 0, agrees = 0, explained = 0;
+        for (size_t i = 0; i < reference.size(); ++i) {
+            suspect.candidate(reference.inputs.data() + i * in, candidate.data());
+            if (sameAnswer(candidate.data(), reference.expected.data() + i * out, out, loose)) continue;
+            ++telling;
+            if (sameAnswer(actual.data() + i * out, candidate.data(), out, loose)) ++agrees;
+        }
+        for (size_t i : wrong) {
+            suspect.candidate(reference.inputs.data() + i * in, candidate.data());
+            if (sameAnswer(actual.data() + i * out, candidate.data(), out, loose)) ++explained;
+        }
+        if (telling == 0 || agrees * 10 < telling * 9) explained = 0;
+        if (explained > bestMatches) {
+            runnerUp = bestMatches;
+            bestMatches = explained;
+            best = &suspect;
+        } else {
+            runnerUp = std::max(runnerUp, explained);
+        }
+    }
+    if (!best || bestMatches * 10 < wrong.size() * 9 || runnerUp * 2 > bestMatches) return nullptr;
+    return best;
+}
+
+}  // namespace
+
 NumericReference readNumericReference(const std::string& path, const Probe& probe) {
     std::ifstream probeFile(path);
     if (!probeFile) {
@@ -183,34 +238,13 @@ void scoreNumeric(const Probe& probe, const NumericReference& reference, const s
             details += "also " + describeCase(i);
         }
     }
-    if (nonFinite) {
+    const Suspect* cause = likelyCause(probe, reference, actual, tolerance, wrong);
+    if (cause) {
+        details += std::string("likely cause: ") + cause->hint + "\n";
+        result.metrics["likely_cause"] = cause->hint;
+    } else if (nonFinite) {
         details += "NaN or Inf: guard the degenerate case (a zero-length vector, a division by zero, "
                    "pow or sqrt of a negative number)\n";
-    }
-
-    // The likely cause: a known mistake that reproduces most of the wrong answers.
-    Tolerance loose = tolerance;
-    loose.rel = std::max(tolerance.rel * 10.0, 1e-3);
-    loose.abs = std::max(tolerance.abs * 10.0, 1e-4);
-    const Suspect* best = nullptr;
-    size_t bestMatches = 0;
-    std::vector<float> candidate(static_cast<size_t>(out));
-    for (const Suspect& suspect : probe.suspects) {
-        size_t matches = 0;
-        for (size_t i : wrong) {
-            suspect.candidate(reference.inputs.data() + i * in, candidate.data());
-            bool same = true;
-            for (int k = 0; k < out; ++k) same = same && withinTolerance(actual[i * out + k], candidate[k], loose);
-            matches += same ? 1 : 0;
-        }
-        if (matches > bestMatches) {
-            bestMatches = matches;
-            best = &suspect;
-        }
-    }
-    if (best && bestMatches * 10 >= wrong.size() * 8) {
-        details += std::string("likely cause: ") + best->hint + "\n";
-        result.metrics["likely_cause"] = best->hint;
     }
     result.details = details;
 }

@@ -19,6 +19,11 @@ ProbeInput input(std::initializer_list<glm::vec3> parts, std::string label = "")
     in.label = std::move(label);
     return in;
 }
+// d/|d|, or 0 for d = 0.
+glm::vec3 unitOr0(glm::vec3 d) {
+    const float length = glm::length(d);
+    return length > 0.0f ? d / length : glm::vec3(0.0f);
+}
 // A unit vector at angle theta (radians) from +z, in the xz plane; for grazing
 // angles, cos(theta) is given directly.
 glm::vec3 fromCos(float cosTheta) {
@@ -148,11 +153,12 @@ std::vector<Probe> assignment1Probes() {
     };
     reflection.glslFile = "vectors.glsl";
     reflection.glslCall = "reflection(l, n)";
-    reflection.glslTask = "A1T5";
+    reflection.glslTask = "A1G1";
     reflection.random = reflectionRandom;
     reflection.extreme = reflectionExtreme;
     reflection.suspects = {
-        {"the sign is flipped: R(L) = 2(L.N)N - L points away from the surface; you return L - 2(L.N)N",
+        {"the sign is flipped: you return L - 2(L.N)N, GLSL's reflect(L, N), which takes the incident direction "
+         "(towards the surface); R(L) = 2(L.N)N - L points away from it",
          [](const float* in, float* out) {
              const glm::vec3 l = vec(in), n = vec(in + 3);
              put(out, l - 2.0f * glm::dot(l, n) * n);
@@ -166,6 +172,11 @@ std::vector<Probe> assignment1Probes() {
          [](const float* in, float* out) {
              const glm::vec3 l = vec(in), n = vec(in + 3);
              put(out, 2.0f * glm::dot(l, n) * n + l);
+         }},
+        {"the ·N is missing: 2(L.N) is a number, and 2(L.N) - L subtracts L from it; R(L) = 2(L.N)N - L",
+         [](const float* in, float* out) {
+             const glm::vec3 l = vec(in), n = vec(in + 3);
+             put(out, 2.0f * glm::dot(l, n) - l);
          }},
         {"l and n are swapped: reflection(l, n) mirrors l about n, not n about l",
          [](const float* in, float* out) {
@@ -184,7 +195,7 @@ std::vector<Probe> assignment1Probes() {
     };
     halfway.glslFile = "vectors.glsl";
     halfway.glslCall = "halfway(l, v)";
-    halfway.glslTask = "A1T6";
+    halfway.glslTask = "A1G2";
     halfway.random = halfwayRandom;
     halfway.extreme = halfwayExtreme;
     halfway.suspects = {
@@ -193,10 +204,13 @@ std::vector<Probe> assignment1Probes() {
         {"(L + V) / 2 is not a unit vector; divide by |L + V| instead",
          [](const float* in, float* out) { put(out, 0.5f * (vec(in) + vec(in + 3))); }},
         {"L - V instead of L + V",
+         [](const float* in, float* out) { put(out, unitOr0(vec(in) - vec(in + 3))); }},
+        {"V - L: l already points from the surface to the light (the lecture's I); H = (L+V)/|L+V|",
+         [](const float* in, float* out) { put(out, unitOr0(vec(in + 3) - vec(in))); }},
+        {"no guard for L = -V: (L+V)/|L+V| is NaN or Inf where L+V vanishes; return vec3(0) when |L+V| < 1e-6",
          [](const float* in, float* out) {
-             const glm::vec3 d = vec(in) - vec(in + 3);
-             const float length = glm::length(d);
-             put(out, length > 0.0f ? d / length : glm::vec3(0.0f));
+             const glm::vec3 s = vec(in) + vec(in + 3);
+             put(out, s / glm::length(s));
          }},
     };
     probes.push_back(halfway);
@@ -214,9 +228,7 @@ std::vector<Probe> assignment1Probes() {
         {"the normal points backwards: (p1-p0)x(p2-p0) faces the side from which the vertices run "
          "counter-clockwise; the order of the cross product matters",
          [](const float* in, float* out) {
-             const glm::vec3 c = glm::cross(vec(in + 6) - vec(in), vec(in + 3) - vec(in));
-             const float length = glm::length(c);
-             put(out, length > 0.0f ? c / length : glm::vec3(0.0f));
+             put(out, unitOr0(glm::cross(vec(in + 6) - vec(in), vec(in + 3) - vec(in))));
          }},
         {"the normal is not normalized: divide the cross product by its length",
          [](const float* in, float* out) { put(out, glm::cross(vec(in + 3) - vec(in), vec(in + 6) - vec(in))); }},

@@ -118,7 +118,13 @@ Material baseMaterial() {
     return m;
 }
 
-// The extreme cases of DESIGN.md 3.4 where the answer is well conditioned.
+// The material parameters an extreme case varies, so that each BRDF gets only the cases
+// of what it reads (Phong's test has no "eta = 1e3").
+enum Reads : unsigned { kDirections = 0, kShininess = 1, kRoughness = 2, kFresnel = 4 };
+
+// The extreme cases of DESIGN.md 3.4 where the answer is well conditioned, of the
+// directions and of the parameters in `reads`.
+template <unsigned reads>
 std::vector<ProbeInput> brdfExtreme() {
     const glm::vec3 z(0, 0, 1), o(0.0f);
     const Material base = baseMaterial();
@@ -130,31 +136,41 @@ std::vector<ProbeInput> brdfExtreme() {
     const glm::vec3 grazing(1.0f, 0.0f, 1e-7f);       // N·L = 1e-7
     const glm::vec3 grazingMirror(-1.0f, 0.0f, 1e-7f);
     const glm::vec3 tilted(0.6f, 0.0f, 0.8f);
-    return {
-        pack(base, z, z, z, "L = V = N"),
-        pack(with([](Material& m) { m.shininess = 0.0f; }), z, z, z, "L = V = N, shininess 0"),
-        pack(with([](Material& m) { m.shininess = 0.0f; }), z, tilted, glm::vec3(0, 0.6f, 0.8f),
-             "shininess 0, off the mirror direction"),
-        pack(with([](Material& m) { m.shininess = 1e6f; }), z, z, z, "L = V = N, shininess 1e6"),
-        pack(with([](Material& m) { m.shininess = 1e6f; }), z, tilted, z, "shininess 1e6, 37 degrees off"),
-        pack(with([](Material& m) { m.shininess = 1e4f; }), z, z, z, "L = V = N, shininess 1e4"),
-        pack(with([](Material& m) { m.roughness = 1e-4f; }), z, z, z, "L = V = N, roughness 1e-4"),
-        pack(with([](Material& m) { m.roughness = 1e-4f; }), z, tilted, z, "roughness 1e-4, off the peak"),
-        pack(with([](Material& m) { m.roughness = 1.0f; }), z, z, z, "L = V = N, roughness 1"),
-        pack(with([](Material& m) { m.eta = glm::vec3(1.0f); }), z, tilted, z, "eta = 1 (no interface)"),
-        pack(with([](Material& m) { m.eta = glm::vec3(1e-3f); }), z, tilted, z, "eta = 1e-3"),
-        pack(with([](Material& m) { m.eta = glm::vec3(1e3f); }), z, tilted, z, "eta = 1e3"),
-        pack(with([](Material& m) { m.k = glm::vec3(1e3f); }), z, tilted, z, "k = 1e3"),
-        pack(base, z, grazing, grazingMirror, "grazing light at the mirror direction: N.L = N.V = 1e-7"),
-        pack(base, z, grazing, z, "grazing light, viewer at the normal: N.L = 1e-7"),
-        pack(base, z, z, grazing, "light at the normal, grazing viewer: N.V = 1e-7"),
-        pack(base, z, grazing, glm::vec3(0.0f, 1.0f, 1e-7f), "light and viewer grazing, at right angles"),
-        pack(base, z, tilted, -tilted, "L = -V (no half vector; the viewer is below)"),
-        pack(base, z, glm::vec3(0.6f, 0.0f, -0.8f), z, "light below the surface"),
-        pack(base, z, tilted, glm::vec3(0.0f, 0.6f, -0.8f), "viewer below the surface"),
-        pack(base, z, glm::vec3(1, 0, 0), z, "N.L = 0 exactly"),
-        pack(base, o, tilted, z, "zero-length normal (a broken mesh)"),
+    // 74 degrees from N, on the light's side (R(L).V < 0) and on the mirror side.
+    const glm::vec3 sameSide(0.96f, 0.0f, 0.28f), mirrorSide(-0.96f, 0.0f, 0.28f);
+    const std::vector<std::pair<unsigned, ProbeInput>> cases = {
+        {kDirections, pack(base, z, z, z, "L = V = N")},
+        {kShininess, pack(with([](Material& m) { m.shininess = 0.0f; }), z, z, z, "L = V = N, shininess 0")},
+        {kShininess, pack(with([](Material& m) { m.shininess = 0.0f; }), z, tilted, glm::vec3(0, 0.6f, 0.8f),
+                          "shininess 0, off the mirror direction")},
+        {kShininess, pack(with([](Material& m) { m.shininess = 1e6f; }), z, z, z, "L = V = N, shininess 1e6")},
+        {kShininess, pack(with([](Material& m) { m.shininess = 1e6f; }), z, tilted, z, "shininess 1e6, 37 degrees off")},
+        {kShininess, pack(with([](Material& m) { m.shininess = 1e4f; }), z, z, z, "L = V = N, shininess 1e4")},
+        {kShininess, pack(with([](Material& m) { m.shininess = 2.5f; }), z, tilted, sameSide,
+                          "shininess 2.5, light 37 and viewer 74 degrees from N on one side (R(L).V < 0)")},
+        {kRoughness, pack(with([](Material& m) { m.roughness = 1e-4f; }), z, z, z, "L = V = N, roughness 1e-4")},
+        {kRoughness, pack(with([](Material& m) { m.roughness = 1e-4f; }), z, tilted, z, "roughness 1e-4, off the peak")},
+        {kRoughness, pack(with([](Material& m) { m.roughness = 1.0f; }), z, z, z, "L = V = N, roughness 1")},
+        {kFresnel, pack(with([](Material& m) { m.eta = glm::vec3(1.0f); }), z, tilted, z, "eta = 1 (no interface)")},
+        {kFresnel, pack(with([](Material& m) { m.eta = glm::vec3(1e-3f); }), z, tilted, z, "eta = 1e-3")},
+        {kFresnel, pack(with([](Material& m) { m.eta = glm::vec3(1e3f); }), z, tilted, z, "eta = 1e3")},
+        {kFresnel, pack(with([](Material& m) { m.k = glm::vec3(1e3f); }), z, tilted, z, "k = 1e3")},
+        {kDirections, pack(base, z, tilted, mirrorSide, "light 37 and viewer 74 degrees from N, on opposite sides")},
+        {kDirections, pack(base, z, grazing, grazingMirror, "grazing light at the mirror direction: N.L = N.V = 1e-7")},
+        {kDirections, pack(base, z, grazing, z, "grazing light, viewer at the normal: N.L = 1e-7")},
+        {kDirections, pack(base, z, z, grazing, "light at the normal, grazing viewer: N.V = 1e-7")},
+        {kDirections, pack(base, z, grazing, glm::vec3(0.0f, 1.0f, 1e-7f), "light and viewer grazing, at right angles")},
+        {kDirections, pack(base, z, tilted, -tilted, "L = -V (no half vector; the viewer is below)")},
+        {kDirections, pack(base, z, glm::vec3(0.6f, 0.0f, -0.8f), z, "light below the surface")},
+        {kDirections, pack(base, z, tilted, glm::vec3(0.0f, 0.6f, -0.8f), "viewer below the surface")},
+        {kDirections, pack(base, z, glm::vec3(1, 0, 0), z, "N.L = 0 exactly")},
+        {kDirections, pack(base, o, tilted, z, "zero-length normal (a broken mesh)")},
     };
+    std::vector<ProbeInput> inputs;
+    for (const auto& [varies, input] : cases) {
+        if ((varies & reads) == varies) inputs.push_back(input);
+    }
+    return inputs;
 }
 
 // The plane of incidence at 30 and 60 degrees, for the lobe plot.
@@ -212,14 +228,16 @@ glm::vec3 conductor3(float c, glm::vec3 eta, glm::vec3 k) {
     return glm::vec3(conductorOf(c, eta.x, k.x), conductorOf(c, eta.y, k.y), conductorOf(c, eta.z, k.z));
 }
 // Cook-Torrance with a chosen Fresnel cosine and denominator, for its suspects.
-glm::vec3 cookTorranceWith(const Mnlv& x, int fresnelCosine, bool withFour, bool squaredNl) {
+enum class Denominator { Contract, NoFour, NlSquared, NlOnly, Pi };
+glm::vec3 cookTorranceWith(const Mnlv& x, int fresnelCosine, Denominator form = Denominator::Contract) {
     if (!above(x)) return glm::vec3(0.0f);
     const glm::vec3 h = half(x.l, x.v);
     const float nl = glm::dot(x.n, x.l), nv = glm::dot(x.n, x.v);
     const float c = fresnelCosine == 0 ? glm::dot(x.v, h) : fresnelCosine == 1 ? nl : nv;
     const glm::vec3 f = conductor3(c, x.m.eta, x.m.k);
     const float d = beckmannOf(glm::dot(x.n, h), x.m.roughness), g = geometryOf(x.n, h, x.l, x.v);
-    const float denominator = (withFour ? 4.0f : 1.0f) * nl * (squaredNl ? nl : nv);
+    const float four = form == Denominator::NoFour ? 1.0f : form == Denominator::Pi ? kPi : 4.0f;
+    const float denominator = four * nl * (form == Denominator::NlSquared ? nl : form == Denominator::NlOnly ? 1.0f : nv);
     return x.m.kd / kPi + x.m.ks * f * (d * g / denominator);
 }
 
@@ -227,7 +245,7 @@ glm::vec3 cookTorranceWith(const Mnlv& x, int fresnelCosine, bool withFour, bool
 
 Probe brdfProbe(const char* function, const char* task, const char* glslTag,
                 std::initializer_list<const char*> materialShown,
-                void (*evaluate)(const CourseApi&, const float*, float*)) {
+                void (*evaluate)(const CourseApi&, const float*, float*), std::vector<ProbeInput> (*extreme)()) {
     Probe p;
     p.function = function;
     p.task = task;
@@ -236,7 +254,7 @@ Probe brdfProbe(const char* function, const char* task, const char* glslTag,
     p.outputWidth = 3;
     p.evaluate = evaluate;
     p.random = brdfRandom;
-    p.extreme = brdfExtreme;
+    p.extreme = extreme;
     p.glslFile = "brdf.glsl";
     p.glslCall = std::string(function) + "(m, n, l, v)";
     p.glslTask = glslTag;
@@ -448,14 +466,15 @@ std::vector<ProbeInput> wardExtreme() {
 std::vector<Probe> assignment2Probes() {
     std::vector<Probe> probes;
 
-    Probe lambert = brdfProbe("lambert", "A2T1", "A2G1", {"kd"}, CG_MNLV(lambert));
+    Probe lambert = brdfProbe("lambert", "A2T1", "A2G1", {"kd"}, CG_MNLV(lambert), brdfExtreme<kDirections>);
     lambert.lobe = [] {
         Material m = lobeMaterial();
         m.kd = glm::vec3(0.8f);
         return lobeFor(m);
     };
     lambert.suspects = {
-        {"kd without the 1/pi: a Lambertian BRDF is kd/pi, so that its albedo is kd",
+        {"returns kd, not kd/π: the contract's kd is the albedo ρ_d (the lecture's slide names k_d = ρ_d/π); "
+         "divide by π",
          [](const float* in, float* out) { put(out, above(unpack(in)) ? unpack(in).m.kd : glm::vec3(0.0f)); }},
         {"multiplied by N.L: a BRDF is not multiplied by cos theta (the illumination sum does that)",
          [](const float* in, float* out) {
@@ -471,7 +490,7 @@ std::vector<Probe> assignment2Probes() {
     };
     probes.push_back(lambert);
 
-    Probe phong = brdfProbe("phong", "A2T2", "A2G2", {"ks", "shininess"}, CG_MNLV(phong));
+    Probe phong = brdfProbe("phong", "A2T2", "A2G2", {"ks", "shininess"}, CG_MNLV(phong), brdfExtreme<kShininess>);
     phong.dependsOn = {"reflection"};
     phong.lobe = [] { return lobeFor(lobeMaterial()); };
     phong.suspects = {
@@ -498,14 +517,35 @@ std::vector<Probe> assignment2Probes() {
              const Mnlv x = unpack(in);
              put(out, above(x) ? x.m.ks * lobe(glm::dot(-mirror(x.l, x.n), x.v), x.m.shininess) : glm::vec3(0.0f));
          }},
+        {"the mirror direction lacks the factor 2 (R = (L.N)N - L): see your reflection's own tests",
+         [](const float* in, float* out) {
+             const Mnlv x = unpack(in);
+             put(out, above(x) ? x.m.ks * lobe(glm::dot(glm::dot(x.l, x.n) * x.n - x.l, x.v), x.m.shininess)
+                               : glm::vec3(0.0f));
+         }},
+        {"pow() of a negative number: R(L).V < 0 away from the lobe, and pow(R(L).V, s) is NaN there; "
+         "clamp it first, max(R(L).V, 0)^s",
+         [](const float* in, float* out) {
+             const Mnlv x = unpack(in);
+             put(out, above(x) ? x.m.ks * std::pow(glm::dot(mirror(x.l, x.n), x.v), x.m.shininess) : glm::vec3(0.0f));
+         }},
+        {"divided by N.L: the lecture's L_r = L_i k_s cos^n(theta_RV) is not reciprocal; the contract's phong is "
+         "the reciprocal BRDF ks max(R(L).V, 0)^s, without a 1/(N.L)",
+         [](const float* in, float* out) {
+             const Mnlv x = unpack(in);
+             put(out, above(x) ? x.m.ks * lobe(glm::dot(mirror(x.l, x.n), x.v), x.m.shininess) / glm::dot(x.n, x.l)
+                               : glm::vec3(0.0f));
+         }},
     };
     probes.push_back(phong);
 
-    Probe phongN = brdfProbe("phongNormalized", "A2T3", "A2G3", {"ks", "shininess"}, CG_MNLV(phongNormalized));
+    Probe phongN = brdfProbe("phongNormalized", "A2T3", "A2G3", {"ks", "shininess"}, CG_MNLV(phongNormalized),
+                              brdfExtreme<kShininess>);
     phongN.dependsOn = {"reflection"};
     phongN.lobe = [] { return lobeFor(lobeMaterial()); };
     phongN.suspects = {
-        {"(s+1)/(2 pi) is the normalization of the cosine-weighted lobe; the Phong BRDF's is (s+2)/(2 pi)",
+        {"(s+1)/(2 pi) normalizes the lobe alone (its integral is 2 pi/(s+1)); weighted by cos theta, as an "
+         "albedo is, it needs (s+2)/(2 pi)",
          [](const float* in, float* out) {
              const Mnlv x = unpack(in);
              const float s = x.m.shininess;
@@ -530,7 +570,7 @@ std::vector<Probe> assignment2Probes() {
     };
     probes.push_back(phongN);
 
-    Probe blinn = brdfProbe("blinnPhong", "A2T4", "A2G4", {"ks", "shininess"}, CG_MNLV(blinnPhong));
+    Probe blinn = brdfProbe("blinnPhong", "A2T4", "A2G4", {"ks", "shininess"}, CG_MNLV(blinnPhong), brdfExtreme<kShininess>);
     blinn.dependsOn = {"halfway"};
     blinn.lobe = [] { return lobeFor(lobeMaterial()); };
     blinn.suspects = {
@@ -550,15 +590,21 @@ std::vector<Probe> assignment2Probes() {
              const Mnlv x = unpack(in);
              put(out, x.m.ks * lobe(glm::dot(x.n, half(x.l, x.v)), x.m.shininess));
          }},
+        {"halfway(-l, v): l already points from the surface to the light (the lecture's I); H = halfway(l, v)",
+         [](const float* in, float* out) {
+             const Mnlv x = unpack(in);
+             put(out, above(x) ? x.m.ks * lobe(glm::dot(x.n, half(-x.l, x.v)), x.m.shininess) : glm::vec3(0.0f));
+         }},
     };
     probes.push_back(blinn);
 
-    Probe blinnN = brdfProbe("blinnPhongNormalized", "A2T5", "A2G5", {"ks", "shininess"}, CG_MNLV(blinnPhongNormalized));
+    Probe blinnN = brdfProbe("blinnPhongNormalized", "A2T5", "A2G5", {"ks", "shininess"},
+                               CG_MNLV(blinnPhongNormalized), brdfExtreme<kShininess>);
     blinnN.dependsOn = {"halfway"};
     blinnN.lobe = [] { return lobeFor(lobeMaterial()); };
     blinnN.suspects = {
-        {"the popular (s+8)/(8 pi) approximates the exact C(s) = (s+2)(s+4)/(8 pi (2^(-s/2)+s)) and overshoots "
-         "by up to 7.5%: use the exact one",
+        {"the contract asks for the exact C(s) = (s+2)(s+4)/(8 pi (2^(-s/2)+s)); the popular (s+8)/(8 pi) "
+         "approximates it and overshoots by up to 7.5%",
          [](const float* in, float* out) {
              const Mnlv x = unpack(in);
              const float s = x.m.shininess;
@@ -725,21 +771,27 @@ std::vector<Probe> assignment2Probes() {
     };
     probes.push_back(conductor);
 
-    Probe ct = brdfProbe("cookTorrance", "A2T11", "A2G11", {"kd", "ks", "roughness", "eta", "k"}, CG_MNLV(cookTorrance));
+    Probe ct = brdfProbe("cookTorrance", "A2T11", "A2G11", {"kd", "ks", "roughness", "eta", "k"}, CG_MNLV(cookTorrance),
+                         brdfExtreme<kRoughness | kFresnel>);
     ct.dependsOn = {"halfway", "beckmann", "geometryCookTorrance", "fresnelConductor"};
     ct.lobe = [] { return lobeFor(lobeMaterial()); };
     ct.suspects = {
         {"the Fresnel term is given N.L; it takes V.H, the angle at the microfacet",
-         [](const float* in, float* out) { put(out, cookTorranceWith(unpack(in), 1, true, false)); }},
+         [](const float* in, float* out) { put(out, cookTorranceWith(unpack(in), 1)); }},
         {"the Fresnel term is given N.V; it takes V.H, the angle at the microfacet",
-         [](const float* in, float* out) { put(out, cookTorranceWith(unpack(in), 2, true, false)); }},
+         [](const float* in, float* out) { put(out, cookTorranceWith(unpack(in), 2)); }},
         {"the 4 in the denominator 4 (N.L)(N.V) is missing",
-         [](const float* in, float* out) { put(out, cookTorranceWith(unpack(in), 0, false, false)); }},
+         [](const float* in, float* out) { put(out, cookTorranceWith(unpack(in), 0, Denominator::NoFour)); }},
         {"the denominator is 4 (N.L)^2: it is 4 (N.L)(N.V), and without N.V the model is not reciprocal",
-         [](const float* in, float* out) { put(out, cookTorranceWith(unpack(in), 0, true, true)); }},
+         [](const float* in, float* out) { put(out, cookTorranceWith(unpack(in), 0, Denominator::NlSquared)); }},
+        {"the denominator is 4 (N.L) alone: it is 4 (N.L)(N.V)",
+         [](const float* in, float* out) { put(out, cookTorranceWith(unpack(in), 0, Denominator::NlOnly)); }},
+        {"pi (N.L)(N.V) is the denominator of Cook and Torrance (1982); the contract asks for 4 (N.L)(N.V), "
+         "with the Beckmann D normalized as in beckmann()",
+         [](const float* in, float* out) { put(out, cookTorranceWith(unpack(in), 0, Denominator::Pi)); }},
         {"the diffuse term kd/pi is missing", [](const float* in, float* out) {
              const Mnlv x = unpack(in);
-             put(out, above(x) ? cookTorranceWith(x, 0, true, false) - x.m.kd / kPi : glm::vec3(0.0f));
+             put(out, above(x) ? cookTorranceWith(x, 0) - x.m.kd / kPi : glm::vec3(0.0f));
          }},
     };
     probes.push_back(ct);

@@ -70,19 +70,27 @@ std::vector<ProbeInput> stressInputs(const Probe& probe) {
     if (isBrdf(probe)) {
         struct Named {
             const char* name;
+            const char* field;  // the material field it changes (nullptr: none)
             std::function<void(Material&)> set;
         };
         const std::vector<Named> materials = {
-            {"default", [](Material&) {}},
-            {"shininess 0", [](Material& m) { m.shininess = 0.0f; }},
-            {"shininess 1e6", [](Material& m) { m.shininess = 1e6f; }},
-            {"roughness 1e-4", [](Material& m) { m.roughness = 1e-4f; }},
-            {"roughness 1", [](Material& m) { m.roughness = 1.0f; }},
-            {"eta 1", [](Material& m) { m.eta = glm::vec3(1.0f); }},
-            {"eta 1e-3", [](Material& m) { m.eta = glm::vec3(1e-3f); }},
-            {"eta 1e3", [](Material& m) { m.eta = glm::vec3(1e3f); }},
-            {"k 1e3", [](Material& m) { m.k = glm::vec3(1e3f); }},
-            {"alpha 1e-4", [](Material& m) { m.alpha = glm::vec2(1e-4f); }},
+            {"default", nullptr, [](Material&) {}},
+            {"shininess 0", "m.shininess", [](Material& m) { m.shininess = 0.0f; }},
+            {"shininess 1e6", "m.shininess", [](Material& m) { m.shininess = 1e6f; }},
+            {"roughness 1e-4", "m.roughness", [](Material& m) { m.roughness = 1e-4f; }},
+            {"roughness 1", "m.roughness", [](Material& m) { m.roughness = 1.0f; }},
+            {"eta 1", "m.eta", [](Material& m) { m.eta = glm::vec3(1.0f); }},
+            {"eta 1e-3", "m.eta", [](Material& m) { m.eta = glm::vec3(1e-3f); }},
+            {"eta 1e3", "m.eta", [](Material& m) { m.eta = glm::vec3(1e3f); }},
+            {"k 1e3", "m.k", [](Material& m) { m.k = glm::vec3(1e3f); }},
+            {"alpha 1e-4", "m.alpha", [](Material& m) { m.alpha = glm::vec2(1e-4f); }},
+        };
+        // Only the parameters the function reads (its shown fields): Phong's inputs are not
+        // labelled "eta 1e3".
+        auto reads = [&](const char* field) {
+            return !field || std::any_of(probe.fields.begin(), probe.fields.end(), [&](const Field& f) {
+                       return f.shown && std::string(f.name) == field;
+                   });
         };
         const glm::vec3 z(0, 0, 1), tilted = glm::normalize(glm::vec3(1, 2, 3));
         struct Dirs {
@@ -104,6 +112,7 @@ std::vector<ProbeInput> stressInputs(const Probe& probe) {
             {"zero-length normal", glm::vec3(0.0f), glm::vec3(0.6f, 0, 0.8f), z},
         };
         for (const Named& mat : materials) {
+            if (!reads(mat.field)) continue;
             Material m = material(0.6f, 0.4f);
             mat.set(m);
             for (const Dirs& d : directions) {
@@ -295,7 +304,28 @@ struct Trivial {
     std::string returns;  // "0", "(0.25, 0.25, 0.25)", "NaN", "0 or NaN"; "" when not trivial
     bool finite = false;  // some value was finite
     size_t tried = 0;     // inputs of the test's function
+    // Where the test's function first gave NaN or Inf: "NaN at n=(0, 0, 1), ..."; "" if nowhere.
+    std::string nonFiniteAt;
 };
+
+// The first input at which the function of `function` gives NaN or Inf, as
+// "NaN at n=..., l=..., v=...", or "".
+std::string nonFiniteAt(const std::vector<Batch>& batches, const std::vector<std::vector<float>>& outputs,
+                        const std::string& function) {
+    for (size_t b = 0; b < batches.size() && b < outputs.size(); ++b) {
+        const Probe& probe = *batches[b].probe;
+        if (probe.function != function) continue;
+        const size_t w = static_cast<size_t>(probe.outputWidth);
+        for (size_t i = 0; i < batches[b].count(); ++i) {
+            const float* f = outputs[b].data() + i * w;
+            const bool nan = std::any_of(f, f + w, [](float x) { return std::isnan(x); });
+            if (!nan && std::all_of(f, f + w, [](float x) { return std::isfinite(x); })) continue;
+            return std::string(nan ? "NaN" : "Inf") + " at " +
+                   probe.describe(batches[b].inputs.data() + i * static_cast<size_t>(probe.inputWidth()));
+        }
+    }
+    return "";
+}
 
 // Whether the function of `function` gives at most one finite value in `batches`.
 Trivial trivialAnswer(const std::vector<Batch>& batches, const std::vector<std::vector<float>>& outputs,
@@ -356,6 +386,7 @@ bool run(const std::vector<Batch>& batches, const RubricTest& test, const GradeO
         return false;
     }
     trivial = trivialAnswer(batches, out.outputs, test.function);
+    trivial.nonFiniteAt = nonFiniteAt(batches, out.outputs, test.function);
     return true;
 }
 
@@ -613,6 +644,18 @@ void gradeProperty(const RubricTest& test, const GradeOptions& options, TestResu
                                        : "as the lecture teaches, " + verdict.summary;
     }
     result.details = verdict.details;
+    if (!trivial.nonFiniteAt.empty() && property != "finite" && property != "nonnegative") {
+        // A property of a function that gives NaN says nothing: f = NaN "fails" reciprocity.
+        // The NaN is the one message; its numeric test shows the inputs and the likely cause.
+        result.metrics.erase("holds");
+        result.metrics["not_checked"] = trivial.nonFiniteAt;
+        result.status = Status::Failed;
+        const std::string numericTest = probe.task + "." + probe.function + ".random";
+        result.summary = "not checked: " + test.function + " returns " + trivial.nonFiniteAt + "; see " + numericTest;
+        result.details = "a function that returns NaN or Inf has no " + property + " to check: fix the NaN first (" +
+                         numericTest + " names the inputs and the likely cause), then this test judges " +
+                         property + "\n";
+    }
     if (!trivial.returns.empty()) {
         // No points for a property of a placeholder, whichever way the check went.
         const char* why = !trivial.finite    ? "no property can be judged"

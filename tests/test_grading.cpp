@@ -76,7 +76,7 @@ TEST_CASE("a segfault in one function costs only the tests that run it", "[gradi
             CHECK_THAT(output, Contains("while evaluating reflection at input #0"));
         } else if (callsReflection(id) && t["extra_data"]["result"] != "passed") {
             CHECK_THAT(output, Contains("calls your reflection, whose own tests fail"));
-        } else if (id.rfind("A1T5", 0) == 0 || id.find(".glsl") != std::string::npos) {
+        } else if (id.rfind("A1G1", 0) == 0 || id.find(".glsl") != std::string::npos) {
             CHECK(t["score"].get<double>() == t["max_score"].get<double>());  // the GLSL is the solution's
         } else {
             CHECK(t["score"].get<double>() == t["max_score"].get<double>());
@@ -104,7 +104,7 @@ TEST_CASE("a hostile submission loses each test with its own reason, the rest st
     // Its GLSL is the solution's: those tests still pass (or are skipped without GL).
     for (const auto& [id, t] : g.byId) {
         INFO(id);
-        const bool glsl = id.rfind("A1T5", 0) == 0 || id.rfind("A1T6", 0) == 0;
+        const bool glsl = id.rfind("A1G1", 0) == 0 || id.rfind("A1G2", 0) == 0;
         if (glsl) {
             const std::string result = t["extra_data"]["result"];
             CHECK((result == "passed" || result == "skipped"));

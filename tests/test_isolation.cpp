@@ -28,7 +28,7 @@ void allPassed(const cg::test::Graded& g, const std::string& except = "") {
 }  // namespace
 
 TEST_CASE("a fork hog in one grading costs nothing to another grading beside it", "[isolation]") {
-    const std::string innocentTests = "A1T1,A1T2,A1T3,A1T4,A2T1.lambert.random,A2T4,A1T5.lit_sphere.gl";
+    const std::string innocentTests = "A1T1,A1T2,A1T3,A1T4,A2T1.lambert.random,A2T4,A1G1.lit_sphere.gl";
     const std::string hogTests = "A2T1.lambert.random,A2T2.phong.random,A1T1.reflection.random";
     cg::test::Graded hog, innocent;
     // Two gradings at once, two tests at a time each (as scripts/grade-class.sh runs a class).

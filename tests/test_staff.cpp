@@ -77,7 +77,7 @@ TEST_CASE("bless writes the references that are new or changed, says which, and 
     nlohmann::json kept = nlohmann::json::array();
     for (const auto& t : rubric["tests"]) {
         const std::string id = t["id"];
-        if (id == "A1T1.reflection.random" || id == "A1T2.halfway.random" || id == "A1T5.lit_sphere.gl") kept.push_back(t);
+        if (id == "A1T1.reflection.random" || id == "A1T2.halfway.random" || id == "A1G1.lit_sphere.gl") kept.push_back(t);
     }
     REQUIRE(kept.size() == 3);
     rubric["tests"] = kept;
@@ -91,7 +91,7 @@ TEST_CASE("bless writes the references that are new or changed, says which, and 
     const size_t first = out + 7, comma = text.find(',', first);
     text.replace(first, comma - first, "0.123456");
     cg::test::writeText(dir + "/grader/references/A1T2.halfway.random.json", text);
-    // A1T5.lit_sphere.gl.png: missing, so new.
+    // A1G1.lit_sphere.gl.png: missing, so new.
 
     const cg::test::CommandResult r = cg::test::run(cg::test::program("cg-grade") + " --rubric " + dir +
                                                     "/grader/rubric.json bless");
@@ -101,8 +101,8 @@ TEST_CASE("bless writes the references that are new or changed, says which, and 
     CHECK(std::regex_search(r.output,
                             std::regex("CHANGED\\s+A1T2\\.halfway\\.random\\s+1 of 3000 values changed, by up to")));
     if (cg::test::headlessGl()) {
-        CHECK(std::regex_search(r.output, std::regex("NEW\\s+A1T5\\.lit_sphere\\.gl")));
-        CHECK(fs::exists(dir + "/grader/references/A1T5.lit_sphere.gl.png"));
+        CHECK(std::regex_search(r.output, std::regex("NEW\\s+A1G1\\.lit_sphere\\.gl")));
+        CHECK(fs::exists(dir + "/grader/references/A1G1.lit_sphere.gl.png"));
     }
     CHECK_THAT(r.output, Contains("written or changed"));
     // The changed one is the solution's again; the unchanged one was not rewritten.

@@ -49,7 +49,7 @@ TEST_CASE("image tolerances hold across llvmpipe's code paths and fail every see
     std::string worstPassWhere;
     for (const auto& v : variations) {
         INFO(v[0]);
-        const Run run = grade("solution", "A3.*.gl,A1T5.lit_sphere.gl", v[1],
+        const Run run = grade("solution", "A3.*.gl,A1G1.lit_sphere.gl", v[1],
                               std::string("variation-") + std::to_string(&v - variations));
         REQUIRE(run.exitCode == 0);
         REQUIRE(run.results["tests"].size() == 11);
@@ -101,7 +101,7 @@ TEST_CASE("image tolerances hold across llvmpipe's code paths and fail every see
 
 TEST_CASE("the EGL backend passes every GL image test against references made with OSMesa, and without OSMesa auto takes EGL",
           "[variations][egl]") {
-    const std::string only = "A1T5.lit_sphere.gl,A3.*.gl";
+    const std::string only = "A1G1.lit_sphere.gl,A3.*.gl";
     const Run osmesa = grade("solution", only, "", "backend-osmesa");
     const Run egl = grade("solution", only, "CG_GL_BACKEND=egl", "backend-egl");
     REQUIRE(osmesa.exitCode == 0);
@@ -125,7 +125,7 @@ TEST_CASE("the EGL backend passes every GL image test against references made wi
     std::cout << "EGL against OSMesa references: worst image test at " << worst
               << " of its tolerance (1 = failing)" << std::endl;
     // A Mesa without OSMesa (25.1 and later): auto falls back to EGL, and grades the same.
-    const Run fallback = grade("solution", "A1T5.lit_sphere.gl", "CG_OSMESA_LIBRARY=/nonexistent/libOSMesa.so.8",
+    const Run fallback = grade("solution", "A1G1.lit_sphere.gl", "CG_OSMESA_LIBRARY=/nonexistent/libOSMesa.so.8",
                                "backend-fallback");
     REQUIRE(fallback.exitCode == 0);
     const nlohmann::json& t = fallback.results["tests"][0];

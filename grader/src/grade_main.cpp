@@ -1,7 +1,7 @@
 // cg-grade: grades an implementation of the assignments against the rubric.
 //
 //   cg-grade                         every test, the submission this build was configured with
-//   cg-grade --only A1T1,A1T5        some tests (id prefixes or globs)
+//   cg-grade --only A1T1,A1G1        some tests (id prefixes or globs)
 //   cg-grade --results results.json  Gradescope's format (also --junit FILE)
 //   cg-grade --html DIR              the HTML report as DIR/index.html (the report folder
 //                                    always gets one too)
@@ -9,6 +9,10 @@
 //                                    with their details, images and worst inputs
 //   cg-grade --verbose               every test in full, also those whose CG_TODO is there
 //   cg-grade bless                   make the references from solutions/ (staff)
+//   cg-grade bless-suspects          render every image test with each seeded shading bug
+//                                    and store their signatures beside the references
+//                                    (staff; --evaluate prints how often the named cause
+//                                    is right)
 //
 // It exits 0 whenever grading ran, whatever the score, and non-zero only when it could
 // not grade, with the reason on stderr: 2; 3 when the machine could not start some
@@ -18,6 +22,7 @@
 #include "cg/runtime_config.h"
 #include "grading.h"
 #include "html_report.h"
+#include "image_explain.h"
 #include "report.h"
 #include "rubric.h"
 #include "sandbox.h"
@@ -136,8 +141,27 @@ int main(int argc, char** argv) {
     app.add_flag("--no-sandbox", noSandbox, "run the workers without Landlock, namespaces or dropping to nobody (debugging)");
     CLI::App* bless = app.add_subcommand("bless", "make the references from solutions/ (course staff)");
     bless->add_option("--only", only, "only these tests");
+    CLI::App* blessSuspectsCmd = app.add_subcommand(
+        "bless-suspects",
+        "render every image test with each seeded shading bug that has a \"cause\" (tests/mutants/mutants.json; "
+        "their modules must be built) and store each bug's difference from the reference in "
+        "grader/references/<id>.suspects.json, for naming the nearest bug at grading (course staff; after bless)");
+    std::string mutantsPath;
+    bool evaluate = false, dryRun = false;
+    blessSuspectsCmd->add_option("--only", only, "only these tests");
+    blessSuspectsCmd->add_option("--mutants", mutantsPath, "the seeded bugs (default tests/mutants/mutants.json)");
+    blessSuspectsCmd->add_flag("--evaluate", evaluate,
+                               "also print how often the named cause is right: self, leave-one-out, cross-path");
+    blessSuspectsCmd->add_flag("--dry-run", dryRun, "write no signatures");
+    std::string keepRenders, fromRenders;
+    blessSuspectsCmd->add_option("--from-renders", fromRenders,
+                                 "read the renders an earlier --keep-renders DIR wrote instead of rendering");
+    blessSuspectsCmd->add_option("--keep-renders", keepRenders,
+                                 "also write each failing bug's render as DIR/<id>__<bug>.png (for studying them)");
     CLI11_PARSE(app, argc, argv);
 
+    const bool blessingSuspects = blessSuspectsCmd->parsed();
+    if (blessingSuspects && impl == "submission") impl = "solution";
     const bool blessing = bless->parsed();
     if (blessing && impl == "submission") impl = "solution";
     const bool colour = !noColour && isatty(fileno(stdout));
@@ -172,6 +196,35 @@ int main(int argc, char** argv) {
 
         if (!noSandbox) options.sandbox = std::make_shared<Sandbox>(sandboxPolicy(options, tests));
         const auto start = std::chrono::steady_clock::now();
+        if (blessingSuspects) {
+            if (!keepRenders.empty()) fs::create_directories(keepRenders);
+            if (mutantsPath.empty()) mutantsPath = options.config.sourceDir + "/tests/mutants/mutants.json";
+            const std::vector<SeededBug> bugs = seededBugs(mutantsPath, options.config);
+            std::printf("bless-suspects: %zu seeded bugs over the image tests, %d at a time\n", bugs.size(),
+                        effectiveJobs(options));
+            std::fflush(stdout);
+            const std::vector<SuspectBlessOutcome> outcomes = blessSuspects(tests, options, bugs, !dryRun, keepRenders, fromRenders);
+            std::vector<SuspectFile> files;
+            size_t failed = 0;
+            for (const SuspectBlessOutcome& o : outcomes) {
+                if (!o.failure.empty()) {
+                    const bool leftOut = o.failure.rfind("left out", 0) == 0;
+                    failed += leftOut ? 0 : 1;
+                    std::printf("  %s %-36s %s\n", leftOut ? "skipped" : "FAILED ", o.id.c_str(), o.failure.c_str());
+                    continue;
+                }
+                std::string names;
+                for (const SuspectSignature& s : o.file.suspects) names += (names.empty() ? "" : " ") + s.mutant;
+                std::printf("  %s %-36s %zu of %d bugs fail it: %s\n", dryRun ? "made   " : "wrote  ", o.id.c_str(),
+                            o.file.suspects.size(), o.rendered, names.c_str());
+                files.push_back(o.file);
+            }
+            if (evaluate) std::printf("%s", describeEvaluation(evaluateSuspects(files)).c_str());
+            std::printf("bless-suspects: %zu tests, %zu failed, in %.1f s%s\n", files.size(), failed,
+                        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(),
+                        dryRun ? " (nothing written)" : "; review with `git diff --stat grader/references`");
+            return failed ? 1 : 0;
+        }
         if (blessing) {
             std::printf("bless: %zu references from %s (%s)\n", tests.size(), options.module.dir.c_str(),
                         options.module.library.c_str());

@@ -1,6 +1,7 @@
 #include "grading.h"
 
 #include "cg/error.h"
+#include "image_explain.h"
 #include "kinds.h"
 #include "worker_client.h"
 #include "sandbox.h"
@@ -192,6 +193,7 @@ std::vector<TestResult> gradeTests(const std::vector<const RubricTest*>& tests, 
         }
     }
     noteFailedDependencies(tests, results);
+    noteImageDependencies(tests, results);
     return results;
 }
 

@@ -3,12 +3,19 @@
 #include "cg/error.h"
 #include "cg/image.h"
 #include "cg/image_compare.h"
+#include "cg/scene.h"
+#include "image_explain.h"
 #include "kinds.h"
+#include "sandbox.h"
 #include "worker_client.h"
 
+#include <atomic>
 #include <cmath>
 #include <cstring>
 #include <filesystem>
+#include <fstream>
+#include <mutex>
+#include <thread>
 
 namespace cg::grader {
 
@@ -36,6 +43,59 @@ Image imageOf(const Response& response) {
     Image image(width, height);
     std::memcpy(image.pixels.data(), response.payload.data(), response.payload.size());
     return image;
+}
+
+// The scene's background colour, when the scene file reads.
+std::optional<glm::vec3> sceneBackground(const std::string& scene) {
+    try {
+        return loadScene(scene).background;
+    } catch (const std::exception&) {
+        return std::nullopt;
+    }
+}
+
+// The same test on the other path (A3.x.gl <-> A3.x.software): its reference's file.
+std::string twinReference(const RubricTest& test) {
+    const std::string from = test.path == "gl" ? ".gl.png" : ".software.png";
+    const std::string to = test.path == "gl" ? ".software.png" : ".gl.png";
+    const std::string& ref = test.reference;
+    if (ref.size() < from.size() || ref.compare(ref.size() - from.size(), from.size(), from) != 0) return "";
+    return ref.substr(0, ref.size() - from.size()) + to;
+}
+
+// Why the render differs, for a failed image test: what the difference shows in
+// numbers, and the nearest seeded bug when one is close (both only when they are clear).
+void explainDifference(const RubricTest& test, const Image& render, const Image& reference, TestResult& result) {
+    const DifferenceStats stats = differenceStats(render, reference, sceneBackground(test.scene));
+    std::string lines;
+    for (const std::string& line : describeDifference(stats)) lines += "what the error map shows: " + line + "\n";
+    std::vector<SuspectSignature> suspects;
+    for (const std::string& ref : {test.reference, twinReference(test)}) {
+        if (ref.empty()) continue;
+        if (std::optional<SuspectFile> file = loadSuspects(ref)) {
+            suspects.insert(suspects.end(), file->suspects.begin(), file->suspects.end());
+        }
+    }
+    if (!suspects.empty()) {
+        const SuspectMatch match = nearestSuspect(differenceSignature(render, reference), suspects);
+        result.metrics["suspect_correlation"] = match.correlation;
+        if (match.named) {
+            lines += describeMatch(match) + "\n";
+            result.metrics["suspect"] = match.cause;
+        }
+    }
+    if (!lines.empty()) result.details = lines + result.details;
+}
+
+// The render of a module that must render (the solution, a seeded bug); throws cg::Error
+// with the reason otherwise.
+Image renderOrThrow(const RubricTest& test, const GradeOptions& options, const std::string& who) {
+    const WorkerRun run = runWorker(imageRequest(test, options), std::string(), test, options);
+    TestResult failure;
+    if (explainBrokenRun(run, test, options, nullptr, failure)) throw Error(who + " " + failure.summary);
+    const std::string status = run.response.header.value("status", "");
+    if (status != "ok") throw Error(who + "'s render " + status + ": " + run.response.header.value("message", ""));
+    return imageOf(run.response);
 }
 
 }  // namespace
@@ -119,25 +179,21 @@ void gradeImage(const RubricTest& test, const GradeOptions& options, TestResult&
     result.summary = std::string(pass ? "matches the reference: " : "differs from the reference: ") + line;
     if (!pass) {
         result.details = "compare " + result.renderImage + " with " + result.referenceImage + "; " +
-                         result.errorImage + " shows where they differ (bright = more)";
+                         result.errorImage + " shows where they differ (bright = more)\n";
+        explainDifference(test, quantizeLikePng(render), reference, result);
     }
     markNotImplemented(run.response, test, result);
 }
 
 BlessOutcome blessImage(const RubricTest& test, const GradeOptions& options) {
     BlessOutcome outcome;
-    const WorkerRun run = runWorker(imageRequest(test, options), std::string(), test, options);
-    TestResult failure;
-    if (explainBrokenRun(run, test, options, nullptr, failure)) {
-        outcome.detail = "the solution " + failure.summary;
+    Image render;
+    try {
+        render = renderOrThrow(test, options, "the solution");
+    } catch (const Error& e) {
+        outcome.detail = e.what();
         return outcome;
     }
-    const std::string status = run.response.header.value("status", "");
-    if (status != "ok") {
-        outcome.detail = "the solution's render " + status + ": " + run.response.header.value("message", "");
-        return outcome;
-    }
-    const Image render = imageOf(run.response);
     outcome.what = BlessOutcome::What::New;
     if (fs::exists(test.reference)) {
         try {
@@ -161,6 +217,106 @@ BlessOutcome blessImage(const RubricTest& test, const GradeOptions& options) {
     fs::create_directories(fs::path(test.reference).parent_path());
     writePng(render, test.reference);
     return outcome;
+}
+
+std::vector<SuspectBlessOutcome> blessSuspects(const std::vector<const RubricTest*>& tests, const GradeOptions& options,
+                                               const std::vector<SeededBug>& bugs, bool write,
+                                               const std::string& keepRendersDir, const std::string& fromRendersDir) {
+    std::vector<SuspectBlessOutcome> outcomes;
+    std::vector<const RubricTest*> images;
+    std::vector<Image> references;
+    for (const RubricTest* test : tests) {
+        if (test->kind != TestKind::Image || !test->problem.empty()) continue;
+        SuspectBlessOutcome outcome;
+        outcome.id = test->id;
+        outcome.path = suspectsPath(test->reference);
+        outcome.file.testId = test->id;
+        outcome.file.referenceHash = fileHash(test->reference);
+        if (test->visibility != "visible") {
+            outcome.failure = "left out: a " + test->visibility + " test's signatures would tell about its reference";
+        } else if (outcome.file.referenceHash.empty()) {
+            outcome.failure = "no reference " + displayPath(test->reference) + ": run `cg-grade bless` first";
+        }
+        outcomes.push_back(outcome);
+        images.push_back(outcome.failure.empty() ? test : nullptr);
+        references.emplace_back();
+        if (outcome.failure.empty()) {
+            try {
+                references.back() = readPng(test->reference);
+            } catch (const Error& e) {
+                outcomes.back().failure = e.what();
+                images.back() = nullptr;
+            }
+        }
+    }
+    // Each bug's workers in walls that let them read that bug's module and shaders.
+    std::vector<GradeOptions> perBug(bugs.size(), options);
+    for (size_t b = 0; b < bugs.size(); ++b) {
+        perBug[b].module = bugs[b].module;
+        if (options.sandbox) perBug[b].sandbox = std::make_shared<Sandbox>(sandboxPolicy(perBug[b], tests));
+    }
+    // Every (test, bug) pair, options.jobs at a time; kept in the order of the bugs.
+    std::vector<std::vector<std::optional<SuspectSignature>>> found(images.size(),
+                                                                    std::vector<std::optional<SuspectSignature>>(bugs.size()));
+    std::vector<std::string> errors(images.size());
+    std::atomic<size_t> next{0};
+    std::mutex mutex;
+    auto work = [&] {
+        for (size_t k; (k = next.fetch_add(1)) < images.size() * bugs.size();) {
+            const size_t t = k / bugs.size(), b = k % bugs.size();
+            if (!images[t]) continue;
+            const RubricTest& test = *images[t];
+            try {
+                const fs::path kept = fs::path(fromRendersDir) / (test.id + "__" + bugs[b].name + ".png");
+                if (!fromRendersDir.empty() && !fs::exists(kept)) continue;
+                const Image render = fromRendersDir.empty()
+                                         ? quantizeLikePng(renderOrThrow(test, perBug[b], "seeded bug " + bugs[b].name))
+                                         : readPng(kept.string());
+                if (render.width != references[t].width || render.height != references[t].height) {
+                    throw Error("seeded bug " + bugs[b].name + " renders at another size than the reference");
+                }
+                const ImageComparison cmp = compareImages(render, references[t]);
+                if (cmp.flipMean <= test.tolerance.flipMean && cmp.rmse <= test.tolerance.rmse) continue;
+                if (!keepRendersDir.empty()) {
+                    writePng(render, (fs::path(keepRendersDir) / (test.id + "__" + bugs[b].name + ".png")).string());
+                }
+                SuspectSignature s{bugs[b].name, bugs[b].cause, cmp.flipMean, cmp.rmse,
+                                   differenceSignature(render, references[t])};
+                std::lock_guard<std::mutex> lock(mutex);
+                found[t][b] = std::move(s);
+            } catch (const std::exception& e) {
+                std::lock_guard<std::mutex> lock(mutex);
+                errors[t] += (errors[t].empty() ? "" : "; ") + std::string(e.what());
+            }
+        }
+    };
+    std::vector<std::thread> threads;
+    for (int j = 1; j < effectiveJobs(options); ++j) threads.emplace_back(work);
+    work();
+    for (std::thread& thread : threads) thread.join();
+    for (size_t t = 0; t < images.size(); ++t) {
+        SuspectBlessOutcome& outcome = outcomes[t];
+        if (!images[t]) continue;
+        if (!errors[t].empty()) {
+            outcome.failure = errors[t];
+            continue;
+        }
+        outcome.rendered = static_cast<int>(bugs.size());
+        for (std::optional<SuspectSignature>& s : found[t]) {
+            if (s) outcome.file.suspects.push_back(std::move(*s));
+        }
+        if (!write) continue;
+        // One bug a line: reviewable in a diff.
+        const nlohmann::json json = toJson(outcome.file);
+        std::ofstream out(outcome.path);
+        out << "{\n";
+        for (const char* key : {"comment", "test", "reference_hash"}) out << "  \"" << key << "\": " << json[key].dump() << ",\n";
+        out << "  \"suspects\": [";
+        for (size_t i = 0; i < json["suspects"].size(); ++i) out << (i ? ",\n    " : "\n    ") << json["suspects"][i].dump();
+        out << (json["suspects"].empty() ? "]\n}\n" : "\n  ]\n}\n");
+        if (!out) outcome.failure = outcome.path + ": cannot write it";
+    }
+    return outcomes;
 }
 
 }  // namespace cg::grader

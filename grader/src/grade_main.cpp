@@ -219,7 +219,10 @@ int main(int argc, char** argv) {
                             o.file.suspects.size(), o.rendered, names.c_str());
                 files.push_back(o.file);
             }
-            if (evaluate) std::printf("%s", describeEvaluation(evaluateSuspects(files)).c_str());
+            if (evaluate) {
+                std::printf("%s%s", describeEvaluation(evaluateSuspects(files)).c_str(),
+                            describeThresholds(files).c_str());
+            }
             std::printf("bless-suspects: %zu tests, %zu failed, in %.1f s%s\n", files.size(), failed,
                         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(),
                         dryRun ? " (nothing written)" : "; review with `git diff --stat grader/references`");

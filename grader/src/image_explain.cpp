@@ -342,7 +342,7 @@ std::optional<SuspectFile> loadSuspects(const std::string& referencePath) {
 }
 
 SuspectMatch nearestSuspect(const DifferenceSignature& difference, const std::vector<SuspectSignature>& suspects,
-                            const std::string& excludeMutant) {
+                            const std::string& excludeMutant, double minCorrelation, double margin) {
     // The best correlation of each cause (twins of one cause do not compete).
     std::map<std::string, std::pair<double, std::string>> byCause;
     for (const SuspectSignature& s : suspects) {
@@ -366,8 +366,8 @@ SuspectMatch nearestSuspect(const DifferenceSignature& difference, const std::ve
             match.runnerUp = best.first;
         }
     }
-    match.named = !match.cause.empty() && match.correlation >= kNameCorrelation &&
-                  match.correlation - std::max(0.0, match.runnerUp) >= kNameMargin;
+    match.named = !match.cause.empty() && match.correlation >= minCorrelation &&
+                  match.correlation - std::max(0.0, match.runnerUp) >= margin;
     return match;
 }
 
@@ -457,7 +457,7 @@ std::string describeTally(const char* what, const SuspectTally& t, const char* r
 
 }  // namespace
 
-SuspectEvaluation evaluateSuspects(const std::vector<SuspectFile>& files) {
+SuspectEvaluation evaluateSuspects(const std::vector<SuspectFile>& files, double minCorrelation, double margin) {
     std::map<std::string, const SuspectFile*> byId;
     for (const SuspectFile& f : files) byId[f.testId] = &f;
     SuspectEvaluation e;
@@ -466,15 +466,31 @@ SuspectEvaluation evaluateSuspects(const std::vector<SuspectFile>& files) {
         std::vector<SuspectSignature> both = f.suspects;
         if (twin != byId.end()) both.insert(both.end(), twin->second->suspects.begin(), twin->second->suspects.end());
         for (const SuspectSignature& s : f.suspects) {
-            tally(e.self, nearestSuspect(s.signature, f.suspects), f.testId, s, false);
-            tally(e.leaveOneOut, nearestSuspect(s.signature, f.suspects, s.mutant), f.testId, s, true);
+            tally(e.self, nearestSuspect(s.signature, f.suspects, "", minCorrelation, margin), f.testId, s, false);
+            tally(e.leaveOneOut, nearestSuspect(s.signature, f.suspects, s.mutant, minCorrelation, margin), f.testId, s, true);
             if (twin != byId.end() && !twin->second->suspects.empty()) {
-                tally(e.crossPath, nearestSuspect(s.signature, twin->second->suspects), f.testId, s, false);
+                tally(e.crossPath, nearestSuspect(s.signature, twin->second->suspects, "", minCorrelation, margin), f.testId, s, false);
             }
-            tally(e.graded, nearestSuspect(s.signature, both, s.mutant), f.testId, s, true);
+            tally(e.graded, nearestSuspect(s.signature, both, s.mutant, minCorrelation, margin), f.testId, s, true);
         }
     }
     return e;
+}
+
+std::string describeThresholds(const std::vector<SuspectFile>& files) {
+    std::string text = "thresholds (correlation, margin): self right, leave-one-out wrong, cross-path right/wrong, "
+                       "as graded wrong\n";
+    for (const auto& [c, m] : std::vector<std::pair<double, double>>{
+             {0.90, 0.05}, {0.90, 0.10}, {0.95, 0.05}, {0.95, 0.10}, {0.97, 0.03}, {0.97, 0.05}, {0.97, 0.10},
+             {0.98, 0.05}, {0.99, 0.03}}) {
+        const SuspectEvaluation e = evaluateSuspects(files, c, m);
+        auto pct = [](int k, int n) { return n ? format("%3.0f%%", 100.0 * k / n) : std::string("  - "); };
+        text += format("  %.2f, %.2f: ", c, m) + pct(e.self.right, e.self.cases) + ", " +
+                pct(e.leaveOneOut.wrong, e.leaveOneOut.cases) + ", " + pct(e.crossPath.right, e.crossPath.cases) + "/" +
+                pct(e.crossPath.wrong, e.crossPath.cases) + ", " + pct(e.graded.wrong, e.graded.cases) +
+                (c == kNameCorrelation && m == kNameMargin ? "   (chosen)" : "") + "\n";
+    }
+    return text;
 }
 
 std::string describeEvaluation(const SuspectEvaluation& e) {

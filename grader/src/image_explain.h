@@ -86,9 +86,12 @@ std::string fileHash(const std::string& path);
 std::optional<SuspectFile> loadSuspects(const std::string& referencePath);
 
 // A bug is named when its signature correlates at least kNameCorrelation with the
-// student's difference and beats every bug of another cause by kNameMargin.
-inline constexpr double kNameCorrelation = 0.90;
-inline constexpr double kNameMargin = 0.10;
+// student's difference and beats every bug of another cause by kNameMargin: what is left
+// unexplained by the runner-up is at least 4 times what the named bug leaves. Chosen on the
+// seeded bugs (bench/image_causes.sh prints the other thresholds): looser ones name a
+// wrong cause more often when a bug's own signature is left out.
+inline constexpr double kNameCorrelation = 0.99;
+inline constexpr double kNameMargin = 0.03;
 
 struct SuspectMatch {
     bool named = false;
@@ -99,7 +102,8 @@ struct SuspectMatch {
 };
 // The nearest seeded bug; `excludeMutant` leaves one bug's signature out (for measuring).
 SuspectMatch nearestSuspect(const DifferenceSignature& difference, const std::vector<SuspectSignature>& suspects,
-                            const std::string& excludeMutant = "");
+                            const std::string& excludeMutant = "", double minCorrelation = kNameCorrelation,
+                            double margin = kNameMargin);
 // "looks like: the light vector is not normalized (...)"; empty when none is named.
 std::string describeMatch(const SuspectMatch& match);
 
@@ -152,7 +156,10 @@ struct SuspectEvaluation {
     SuspectTally crossPath;   // against the other path's signatures only
     SuspectTally graded;      // as grading does (both paths), its own signature removed
 };
-SuspectEvaluation evaluateSuspects(const std::vector<SuspectFile>& files);
+SuspectEvaluation evaluateSuspects(const std::vector<SuspectFile>& files, double minCorrelation = kNameCorrelation,
+                                   double margin = kNameMargin);
 std::string describeEvaluation(const SuspectEvaluation& evaluation);
+// One line per pair of thresholds around the chosen ones: what stricter or looser costs.
+std::string describeThresholds(const std::vector<SuspectFile>& files);
 
 }  // namespace cg::grader

@@ -145,6 +145,26 @@ TEST_CASE("a likely cause is named only on strong evidence", "[numeric]") {
     CHECK_THAT(nan.details, !Contains("guard the degenerate case"));
 }
 
+TEST_CASE("each BRDF's extreme cases name only the material parameters it reads", "[numeric]") {
+    const std::vector<std::pair<std::string, std::string>> parameters = {
+        {"m.shininess", "shininess"}, {"m.roughness", "roughness"}, {"m.eta", "eta"}, {"m.k", "k = "}, {"m.alpha", "alpha"}};
+    size_t brdfs = 0;
+    for (const Probe& probe : allProbes()) {
+        if (probe.fields.empty() || std::string(probe.fields[0].name) != "m.ka") continue;
+        ++brdfs;
+        for (const Field& field : probe.fields) {
+            for (const auto& [name, word] : parameters) {
+                if (field.name != name) continue;
+                bool named = false;
+                for (const ProbeInput& in : probe.extreme()) named = named || in.label.find(word) != std::string::npos;
+                INFO(probe.function << ": " << name);
+                CHECK(named == field.shown);
+            }
+        }
+    }
+    CHECK(brdfs == 7);
+}
+
 TEST_CASE("references round-trip every float exactly", "[numeric]") {
     const Probe& probe = findProbe("reflection");
     const NumericReference ref = makeReference(probe, 100, reflectionOracle);

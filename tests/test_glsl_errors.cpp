@@ -4,6 +4,7 @@
 // two programs end to end.
 #include "cg/gl/context.h"
 #include "cg/gl/shader.h"
+#include "glsl_stage.h"
 #include "test_support.h"
 
 #include <catch2/catch.hpp>
@@ -98,10 +99,32 @@ Broken breakFile(const std::string& file, const std::string& kind) {
     return b;
 }
 
+cg::gl::ShaderLibrary libraryOf(const Broken& b) {
+    return cg::gl::ShaderLibrary({b.dir}, cg::test::sourcePath("assignments/shaders"),
+                                 cg::test::sourcePath("framework/shaders"), studentNames());
+}
+
+// The message of the GLSL stage harness (cg-grade's A3G* tests) running the GLSL twin of
+// `function` on two of its inputs, "" when it compiles.
+std::string stageError(const Broken& b, const std::string& function) {
+    const cg::grader::Probe& probe = cg::grader::findProbe(function);
+    cg::grader::Rng rng(1);
+    std::vector<float> inputs;
+    for (const cg::grader::ProbeInput& in : probe.random(rng, 2)) {
+        inputs.insert(inputs.end(), in.values.begin(), in.values.end());
+    }
+    std::vector<cg::gl::GlslTodo> todos;
+    try {
+        cg::grader::evaluateGlslStage(probe, inputs.data(), 2, libraryOf(b), todos);
+    } catch (const cg::gl::ShaderError& e) {
+        return e.what();
+    }
+    return "";
+}
+
 // The message of the first of the three programs that fails, "" when all compile.
 std::string firstError(const Broken& b) {
-    const cg::gl::ShaderLibrary library({b.dir}, cg::test::sourcePath("assignments/shaders"),
-                                        cg::test::sourcePath("framework/shaders"), studentNames());
+    const cg::gl::ShaderLibrary library = libraryOf(b);
     // What the renderer defines for a scene with one point light (renderer.cpp).
     const std::string prologue =
         "#define CG_NUM_POINT_LIGHTS 1\n#define CG_POINT_LIGHT_CAPACITY 1\n#define CG_NUM_DIR_LIGHTS 0\n"
@@ -117,7 +140,9 @@ std::string firstError(const Broken& b) {
     return "";
 }
 
-void checkError(const std::string& file, const std::string& kind) {
+// `stageFunction`: through the stage harness on that function's GLSL twin, not the
+// programs of cg-render.
+void checkError(const std::string& file, const std::string& kind, const std::string& stageFunction = "") {
     std::string why;
     if (!cg::test::headlessGl(&why)) {
         WARN("skipped: " << why);
@@ -125,7 +150,7 @@ void checkError(const std::string& file, const std::string& kind) {
     }
     auto context = cg::gl::OffscreenContext::create();
     const Broken b = breakFile(file, kind);
-    const std::string message = firstError(b);
+    const std::string message = stageFunction.empty() ? firstError(b) : stageError(b, stageFunction);
     INFO(message);
     REQUIRE_FALSE(message.empty());
     CHECK_THAT(message, !Contains("<generated prologue>"));
@@ -174,6 +199,36 @@ CG_GLSL_ERROR_TESTS("gouraud.vert")
 CG_GLSL_ERROR_TESTS("gouraud.frag")
 CG_GLSL_ERROR_TESTS("phong.vert")
 CG_GLSL_ERROR_TESTS("phong.frag")
+
+// The same errors met by cg-grade's GLSL stage tests, where the student's main() is
+// renamed and called from generated code: still at the student's file and line.
+#define CG_GLSL_STAGE_ERROR_TESTS(file, function)                                                                  \
+    TEST_CASE("a syntax error in " file " is reported at its file and line by the stage test of " function,         \
+              "[glsl-errors][gl]") {                                                                                \
+        checkError(file, "syntax", function);                                                                       \
+    }                                                                                                               \
+    TEST_CASE("a type error in " file " is reported at its file and line by the stage test of " function,           \
+              "[glsl-errors][gl]") {                                                                                \
+        checkError(file, "type", function);                                                                         \
+    }                                                                                                               \
+    TEST_CASE("an undeclared name in " file " is reported at its file and line by the stage test of " function,     \
+              "[glsl-errors][gl]") {                                                                                \
+        checkError(file, "undeclared", function);                                                                   \
+    }                                                                                                               \
+    TEST_CASE("a call with too few arguments in " file " is reported at its file and line by the stage test of "    \
+              function, "[glsl-errors][gl]") {                                                                      \
+        checkError(file, "arguments", function);                                                                    \
+    }                                                                                                               \
+    TEST_CASE("a function never defined in " file " is reported at its declaration by the stage test of " function, \
+              "[glsl-errors][gl]") {                                                                                \
+        checkError(file, "link", function);                                                                         \
+    }
+
+CG_GLSL_STAGE_ERROR_TESTS("shading.glsl", "illuminate")
+CG_GLSL_STAGE_ERROR_TESTS("flat.vert", "flatColour")
+CG_GLSL_STAGE_ERROR_TESTS("gouraud.vert", "gouraudVertex")
+CG_GLSL_STAGE_ERROR_TESTS("phong.vert", "phongVertex")
+CG_GLSL_STAGE_ERROR_TESTS("phong.frag", "phongFragment")
 
 TEST_CASE("every student shader file of student-files.txt has its error tests here", "[glsl-errors]") {
     const std::set<std::string> tested = {"vectors.glsl", "brdf.glsl",    "shading.glsl", "flat.vert",  "flat.frag",

@@ -164,18 +164,17 @@ const cg::CourseModule& solution() {
     return module;
 }
 
-void compare(const std::vector<float>& gpu, const std::vector<float>& cpu, int width, const std::vector<float>& in,
-             int inputWidth) {
+void compare(const std::vector<float>& gpu, const std::vector<float>& cpu, int width) {
     REQUIRE(gpu.size() == cpu.size());
     int bad = 0;
     for (size_t i = 0; i < cpu.size(); ++i) {
-        if (!(std::abs(gpu[i] - cpu[i]) <= 2e-3f * std::abs(cpu[i]) + 1e-4f)) {
+        if (std::isnan(cpu[i]) && std::isnan(gpu[i])) continue;
+        // The rubric's tolerance for the GLSL twins: rel 2e-3, abs 1e-5.
+        if (!(std::abs(gpu[i] - cpu[i]) <= 2e-3f * std::abs(cpu[i]) + 1e-5f)) {
             if (++bad <= 3) {
                 const size_t input = i / static_cast<size_t>(width);
                 UNSCOPED_INFO("input " << input << " component " << i % static_cast<size_t>(width) << ": GLSL "
-                                       << gpu[i] << ", C++ " << cpu[i] << " (model "
-                                       << in[input * static_cast<size_t>(inputWidth) + static_cast<size_t>(inputWidth - kUniformWidth + 25)]
-                                       << ")");
+                                       << gpu[i] << ", C++ " << cpu[i]);
             }
         }
     }
@@ -212,7 +211,7 @@ TEST_CASE("the GLSL stage harness runs the solution's shaders as the C++ solutio
             const Uniforms s = uniformsAt(x + 6);
             push(cpu, api.illuminate(s.u, v3(x), v3(x + 3)));
         }
-        compare(evaluateGlslStage(p, in.data(), kCount, shaders, todos), cpu, 3, in, p.inputWidth());
+        compare(evaluateGlslStage(p, in.data(), kCount, shaders, todos), cpu, 3);
     }
     SECTION("flat.vert's colour, from the corners made attributes") {
         Probe p = stageProbe(GlslStage::Vertex, "flat.vert",
@@ -231,7 +230,7 @@ TEST_CASE("the GLSL stage harness runs the solution's shaders as the C++ solutio
             cpu.insert(cpu.end(), {clip.x, clip.y, clip.z, clip.w});
             push(cpu, api.flatColour(s.u, v3(x), v3(x + 3), v3(x + 6)));
         }
-        compare(evaluateGlslStage(p, in.data(), kCount, shaders, todos), cpu, 7, in, p.inputWidth());
+        compare(evaluateGlslStage(p, in.data(), kCount, shaders, todos), cpu, 7);
     }
     SECTION("gouraud.vert and phong.vert, each output captured") {
         for (const char* file : {"gouraud.vert", "phong.vert"}) {
@@ -256,7 +255,7 @@ TEST_CASE("the GLSL stage harness runs the solution's shaders as the C++ solutio
                     push(cpu, v.worldNormal);
                 }
             }
-            compare(evaluateGlslStage(p, in.data(), kCount, shaders, todos), cpu, p.outputWidth, in, p.inputWidth());
+            compare(evaluateGlslStage(p, in.data(), kCount, shaders, todos), cpu, p.outputWidth);
         }
     }
     SECTION("phong.frag's colour, from the varyings of a generated vertex shader") {
@@ -274,39 +273,58 @@ TEST_CASE("the GLSL stage harness runs the solution's shaders as the C++ solutio
             v.worldNormal = v3(x + 3);
             push(cpu, api.phongFragment(s.u, v));
         }
-        compare(evaluateGlslStage(p, in.data(), kCount, shaders, todos), cpu, 3, in, p.inputWidth());
+        compare(evaluateGlslStage(p, in.data(), kCount, shaders, todos), cpu, 3);
     }
     CHECK(todos.empty());
 }
 
-TEST_CASE("the GLSL stage harness reports the stubs' CG_TODO at their file and line", "[glsl-stage][gl]") {
+TEST_CASE("the A3 GLSL twins on the solution's shaders agree with the C++ solution on the graded inputs",
+          "[glsl-stage][gl]") {
+    if (!haveGl() || !fs::is_directory(solutionShaders())) return;
+    auto context = cg::gl::OffscreenContext::create();
+    const cg::gl::ShaderLibrary shaders = library(solutionShaders());
+    for (const char* function : {"illuminate", "flatColour", "gouraudVertex", "phongVertex", "phongFragment"}) {
+        const Probe& p = findProbe(function);
+        INFO(function);
+        REQUIRE(p.glslStage != GlslStage::Function);
+        Rng rng(41);
+        std::vector<ProbeInput> inputs = p.random(rng, 500);
+        // The rubric grades illuminate's extreme cases in GLSL too.
+        if (std::string(function) == "illuminate") {
+            for (const ProbeInput& in : p.extreme()) inputs.push_back(in);
+        }
+        std::vector<float> in, cpu(inputs.size() * static_cast<size_t>(p.outputWidth));
+        for (size_t i = 0; i < inputs.size(); ++i) {
+            in.insert(in.end(), inputs[i].values.begin(), inputs[i].values.end());
+            p.evaluate(solution().api(), inputs[i].values.data(), &cpu[i * static_cast<size_t>(p.outputWidth)]);
+        }
+        std::vector<cg::gl::GlslTodo> todos;
+        compare(evaluateGlslStage(p, in.data(), inputs.size(), shaders, todos), cpu, p.outputWidth);
+        CHECK(todos.empty());
+    }
+}
+
+TEST_CASE("the A3 GLSL twins report the stub shaders' CG_TODO at their file and line", "[glsl-stage][gl]") {
     if (!haveGl()) return;
     auto context = cg::gl::OffscreenContext::create();
     const cg::gl::ShaderLibrary stubs = library("");
-    Probe illuminate = stageProbe(GlslStage::Uniforms, "shading.glsl",
-                                  {{"position", "vec3", GlslField::Local}, {"n", "vec3", GlslField::Local}}, 3);
-    illuminate.glslCall = "illuminate(position, n)";
-    Probe fragment = stageProbe(GlslStage::Fragment, "phong.frag",
-                                {{"vWorldPosition", "vec3", GlslField::Varying}, {"vWorldNormal", "vec3", GlslField::Varying}},
-                                3);
-    Probe vertex = stageProbe(GlslStage::Vertex, "phong.vert",
-                              {{"aPosition", "vec3", GlslField::Attribute}, {"aNormal", "vec3", GlslField::Attribute}}, 10);
-    vertex.glslOutputs = {{"gl_Position", 4}, {"vWorldPosition", 3}, {"vWorldNormal", 3}};
-    const std::vector<float> in = randomInputs(4, 6, 15);
-    for (const Probe* p : {&illuminate, &fragment, &vertex}) {
-        INFO(p->glslFile);
+    for (const char* function : {"illuminate", "flatColour", "gouraudVertex", "phongVertex", "phongFragment"}) {
+        const Probe& p = findProbe(function);
+        INFO(function);
+        Rng rng(1);
+        std::vector<float> in;
+        for (const ProbeInput& x : p.random(rng, 4)) in.insert(in.end(), x.values.begin(), x.values.end());
         std::vector<cg::gl::GlslTodo> todos;
-        const std::vector<float> out = evaluateGlslStage(*p, in.data(), 4, stubs, todos);
-        CHECK(out.size() == static_cast<size_t>(4 * p->outputWidth));
-        const std::string stub = cg::test::readText(cg::test::sourcePath("assignments/shaders/" + p->glslFile));
-        const std::string tag = p->glslFile == "shading.glsl" ? "A3G1" : "A3G4";
+        const std::vector<float> out = evaluateGlslStage(p, in.data(), 4, stubs, todos);
+        CHECK(out.size() == static_cast<size_t>(4 * p.outputWidth));
         // The stub's own CG_TODO line, found in its text.
-        const size_t at = stub.find("CG_TODO(" + tag + ")");
+        const std::string stub = cg::test::readText(cg::test::sourcePath("assignments/shaders/" + p.glslFile));
+        const size_t at = stub.find("CG_TODO(" + p.glslTask + ")");
         REQUIRE(at != std::string::npos);
         const int line = 1 + static_cast<int>(std::count(stub.begin(), stub.begin() + static_cast<long>(at), '\n'));
         bool found = false;
         for (const cg::gl::GlslTodo& t : todos) {
-            found = found || (t.tag == tag && fs::path(t.file).filename() == p->glslFile && t.line == line);
+            found = found || (t.tag == p.glslTask && fs::path(t.file).filename() == p.glslFile && t.line == line);
         }
         CHECK(found);
     }

@@ -4,6 +4,8 @@
 
 #include <algorithm>
 #include <glad/gl.h>
+#include <regex>
+#include <sstream>
 
 namespace cg::grader {
 
@@ -273,6 +275,28 @@ std::vector<float> runVertexStage(const Probe& probe, StageRun& run, size_t coun
     return out;
 }
 
+// The compile log without the driver's warnings that a framework uniform (uModel,
+// uMaterial, ...) is "used uninitialized": in probe mode they are globals that the
+// generated main() sets before it calls the student's code, and the warnings would bury
+// the student's own error.
+std::string withoutProbeWarnings(const std::string& log) {
+    static const std::regex uninitialized(R"(: warning: [`'"]u[A-Z]\w*['`"] used uninitialized)");
+    std::istringstream in(log);
+    std::string kept;
+    for (std::string line; std::getline(in, line);) {
+        if (!std::regex_search(line, uninitialized)) kept += (kept.empty() ? "" : "\n") + line;
+    }
+    return kept;
+}
+
+GLuint compileStage(const gl::ShaderSource& vs, const gl::ShaderSource& fs) {
+    try {
+        return gl::compileProgram(vs, fs);
+    } catch (const gl::ShaderError& e) {
+        throw gl::ShaderError(withoutProbeWarnings(e.what()));
+    }
+}
+
 std::vector<float> runStage(const Probe& probe, const float* inputs, size_t count, const gl::ShaderLibrary& library,
                             std::vector<gl::GlslTodo>& todos) {
     int captured = 0;
@@ -287,7 +311,7 @@ std::vector<float> runStage(const Probe& probe, const float* inputs, size_t coun
     todos.insert(todos.end(), vs.todos.begin(), vs.todos.end());
     todos.insert(todos.end(), fs.todos.begin(), fs.todos.end());
     StageRun run;
-    run.program = gl::compileProgram(vs, fs);
+    run.program = compileStage(vs, fs);
     if (probe.glslStage == GlslStage::Vertex) captureOutputs(probe, run.program, library);
 
     const std::vector<float> values = glslLayout(probe, inputs, count);

@@ -123,11 +123,12 @@ void describeA3GlslTwin(Probe& p) {
         p.glslOutputs = {{"gl_Position", 4}, {"vWorldPosition", 3}, {"vWorldNormal", 3}};
         p.glslAnswer = unitWorldNormal;
     } else if (p.function == "phongFragment") {
-        // in.colour: Gouraud's varying, which phong.frag has no input for.
+        // in.colour is Gouraud's vColour: a phong.frag that reads it gets it, and the
+        // suspect "in.colour is handed on" can name that.
         setTwin(p, GlslStage::Fragment, "phong.frag", "A3G4",
                 {{"vWorldPosition", "vec3", GlslField::Varying},
                  {"vWorldNormal", "vec3", GlslField::Varying},
-                 {"in.colour", "vec3", GlslField::Unused}});
+                 {"vColour", "vec3", GlslField::Varying}});
     } else {
         return;
     }

@@ -104,9 +104,12 @@ cg::test::Graded gradeStages(const std::string& impl) {
 }  // namespace
 
 TEST_CASE("the solution passes every stage test and the stubs are told to write them", "[probes_a3]") {
-    for (const auto& [id, t] : gradeStages("solution").staffById) {
-        INFO(id << ": " << t["output"]);
-        CHECK(t["score"].get<double>() == t["max_score"].get<double>());
+    // alt_correct's shading.cpp: the sums in double, the products in another order.
+    for (const char* impl : {"solution", "alt_correct"}) {
+        for (const auto& [id, t] : gradeStages(impl).staffById) {
+            INFO(impl << " " << id << ": " << t["output"]);
+            CHECK(t["score"].get<double>() == t["max_score"].get<double>());
+        }
     }
     for (const auto& [id, t] : gradeStages("stubs").staffById) {
         INFO(id << ": " << t["output"]);

@@ -7,8 +7,9 @@
 #        leave-one-out its own signature removed (right: silence, or a same-cause twin),
 #        cross-path    only the other path's signatures (GL explained by software),
 #        as graded     both paths' signatures, its own removed;
-#   2. end to end: each bug graded on the image tests its entry lists in "fails", counting
-#      the messages whose "looks like:" names its cause, another cause, or none.
+#   2. end to end: each bug graded on the image tests its entry lists in "fails" (those
+#      with signatures), counting the messages whose "looks like:" names its cause,
+#      another cause, or none.
 #
 #   bench/image_causes.sh [BUILD] [--skip-signatures] [--jobs N]
 #
@@ -42,14 +43,16 @@ echo "== 2. end to end: the seeded bugs graded on the image tests they fail"
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
 python3 - "$build" "$mutants" "$tmp" "$jobs" <<'EOF'
-import json, subprocess, sys
+import json, os, subprocess, sys
 build, mutants, tmp, jobs = sys.argv[1:]
-right = wrong = silent = 0
+right = wrong = silent = skipped = 0
 lines = []
 for m in json.load(open(mutants))["mutants"]:
     if "cause" not in m:
         continue
-    images = [t for t in m["fails"] if t.startswith("A3.")]
+    # The image tests with signatures (hidden tests have none: they would stay silent).
+    images = [t for t in m["fails"] if os.path.exists(f"grader/references/{t}.suspects.json")]
+    skipped += sum(1 for t in m["fails"] if t.startswith("A3.") and t not in images)
     if not images:
         continue
     staff = f"{tmp}/{m['name']}-staff"
@@ -77,5 +80,6 @@ total = right + wrong + silent
 print("\n".join(lines))
 pct = lambda k: f"{100.0 * k / total:.0f}%" if total else "-"
 print(f"end to end: {total} (bug, image test) pairs; its cause named {right} ({pct(right)}), "
-      f"another cause named {wrong} ({pct(wrong)}), silent {silent} ({pct(silent)})")
+      f"another cause named {wrong} ({pct(wrong)}), silent {silent} ({pct(silent)}); "
+      f"{skipped} pairs on tests without signatures (not visible) left out")
 EOF

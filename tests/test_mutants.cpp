@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <catch2/catch.hpp>
+#include <fstream>
 #include <map>
 #include <nlohmann/json.hpp>
 
@@ -48,4 +49,55 @@ TEST_CASE("every seeded bug loses points in the tests that name it, with the lik
             }
         }
     }
+}
+
+// The seeded shading bugs with a "cause": each image test they fail should say "looks like:
+// <its cause>", as far as the signatures of grader/references/<id>.suspects.json tell the
+// bugs apart. Some bugs look alike in some scenes (a view vector and a directional light
+// both backwards move the same highlight), and then the message is rightly silent; so
+// this holds the measured rate (bench/image_causes.sh) rather than every case, never
+// accepts another bug's cause, and lists the silent cases.
+TEST_CASE("the seeded shading bugs' image tests name their cause, at the measured rate", "[mutants][image]") {
+    // Measured by bench/image_causes.sh (end to end): 21 of 28 pairs named their cause, none
+    // another cause, 7 silent (gouraud_highlight: Gouraud/Phong swapped, the normal not made
+    // unit and the directional light backwards look alike there). Slack for bugs added later.
+    constexpr double kMeasuredRate = 0.75 - 0.05;
+    const nlohmann::json mutants =
+        nlohmann::json::parse(cg::test::readText(cg::test::sourcePath("tests/mutants/mutants.json")));
+    int right = 0, wrong = 0, silent = 0;
+    for (const nlohmann::json& mutant : mutants["mutants"]) {
+        if (!mutant.contains("cause")) continue;
+        const std::string name = mutant["name"], cause = mutant["cause"];
+        std::string only;
+        std::vector<std::string> images;
+        for (const nlohmann::json& idJson : mutant["fails"]) {
+            const std::string id = idJson;
+            // Only tests with signatures (not those hidden from students).
+            if (!std::ifstream(cg::test::sourcePath("grader/references/" + id + ".suspects.json"))) continue;
+            images.push_back(id);
+            only += (only.empty() ? "" : ",") + id;
+        }
+        if (images.empty()) continue;
+        const cg::test::Graded g = cg::test::grade("mutant_" + name, "mutant-cause-" + name, "--only '" + only + "'");
+        INFO(g.output);
+        REQUIRE(g.exitCode == 0);
+        for (const std::string& id : images) {
+            REQUIRE(g.staffById.count(id) == 1);
+            const std::string output = g.staffById.at(id)["output"].get<std::string>();
+            const size_t at = output.find("looks like: ");
+            if (at == std::string::npos) {
+                ++silent;
+                WARN(id << " with " << name << ": no cause named (" << cause << ")");
+            } else if (output.compare(at + 12, cause.size() + 2, cause + " (") == 0) {
+                ++right;
+            } else {
+                ++wrong;
+                FAIL_CHECK(id << " with " << name << " names another cause: " << output.substr(at, 200));
+            }
+        }
+    }
+    const int total = right + wrong + silent;
+    INFO(right << " of " << total << " named their cause, " << wrong << " another, " << silent << " none");
+    REQUIRE(total > 0);
+    CHECK(static_cast<double>(right) / total >= kMeasuredRate);
 }

@@ -186,7 +186,7 @@ std::vector<std::string> describeDifference(const DifferenceStats& s) {
         if ((m >= 1.25 || m <= 0.8) && s.ratioAgreement >= 0.6) {
             lines.push_back(std::string("the object is ") + (m > 1 ? "brighter" : "darker") + " than the reference by " +
                             (m > 1 ? format("a factor %.2f", m) : format("a factor %.2f (%.2f times its light)", 1.0 / m, m)) +
-                            " nearly everywhere (" + percent(s.ratioAgreement) +
+                            " over most of it (" + percent(s.ratioAgreement) +
                             " of its lit pixels within 20% of that factor): a constant factor is missing or extra "
                             "(such as 1/pi, a light's intensity, kd or ks)");
         } else if (s.totalRatio >= 1.3 && s.brighterShare >= 0.75) {

@@ -39,12 +39,22 @@ TEST_CASE("the stage probes read packed uniforms and print only what each functi
     CHECK(findProbe("phongFragment").inputWidth() == 87 + 9);
     Rng rng(5);
     const ProbeInput in = illuminate.random(rng, 1)[0];
-    const std::string lit = illuminate.describe(in.values.data());
-    CHECK_THAT(lit, Contains("u.pointLights[0].position="));
+    const ProbeInput one = illuminate.extreme()[1];
+    REQUIRE_THAT(one.label, Contains("the light alone"));
+    const std::string lit = illuminate.describe(one.values.data());
+    CHECK_THAT(lit, Contains("u.pointLightCount=1, u.pointLights[0].position="));
+    CHECK(lit.find("u.pointLights[1]") == std::string::npos);
     CHECK_THAT(lit, Contains("u.material.kd="));
     CHECK_THAT(lit, Contains(", n=("));
     CHECK(lit.find("u.model") == std::string::npos);  // illuminate works in world space
     CHECK_THAT(in.label, Contains("light"));
+    // Light slots beyond the counts are left out: here no lights at all.
+    const ProbeInput dark = illuminate.extreme()[0];
+    REQUIRE_THAT(dark.label, Contains("no lights"));
+    const std::string unlit = illuminate.describe(dark.values.data());
+    CHECK_THAT(unlit, Contains("u.pointLightCount=0"));
+    CHECK(unlit.find("u.pointLights[") == std::string::npos);
+    CHECK(unlit.find("u.directionalLights[") == std::string::npos);
     const Probe& phongVertex = findProbe("phongVertex");
     const std::string moved = phongVertex.describe(phongVertex.random(rng, 1)[0].values.data());
     CHECK_THAT(moved, Contains("u.normalMatrix="));

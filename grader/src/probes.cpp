@@ -23,9 +23,10 @@ std::string formatVector(const float* values, int width) {
 }
 
 std::string Probe::describe(const float* in) const {
+    const float* input = in;
     std::string text;
     for (const Field& field : fields) {
-        if (field.shown) {
+        if (field.shown && (!printed || printed(field, input))) {
             text += (text.empty() ? "" : ", ") + std::string(field.name) + "=" + formatVector(in, field.width);
         }
         in += field.width;

@@ -94,6 +94,9 @@ struct Probe {
     void (*glslAnswer)(float* out) = nullptr;  // one GLSL answer made the probe's output (null: as it is)
     // The contract functions it calls: when their tests fail, its failure may be theirs.
     std::vector<std::string> dependsOn;
+    // Whether a shown field is printed for this input (`input`: its first float; null:
+    // always). Assignment 3's probes leave out the lights beyond the light counts.
+    bool (*printed)(const Field& field, const float* input) = nullptr;
 
     int inputWidth() const;
     // "l=(0.1, 0.2, 0.97), n=(0, 0, 1)"

@@ -524,12 +524,24 @@ std::vector<ProbeInput> fragmentExtreme() {
 
 // --- probe construction -------------------------------------------------------------
 
+// A light slot beyond its count is not printed: "u.pointLights[1]..." only with two point
+// lights (the counts are at fixed places of the packed uniforms).
+bool lightInUse(const Field& field, const float* in) {
+    const std::string name = field.name;
+    for (const auto& [prefix, countAt] : {std::pair<std::string, int>{"u.pointLights[", 67},
+                                          std::pair<std::string, int>{"u.directionalLights[", 80}}) {
+        if (name.rfind(prefix, 0) == 0) return name[prefix.size()] - '0' < count(in[countAt], 9);
+    }
+    return true;
+}
+
 Probe shadingProbe(const char* function, const char* task, Shown shown, std::initializer_list<Field> arguments) {
     Probe p;
     p.function = function;
     p.task = task;
     p.fields = uniformFields(shown);
     p.fields.insert(p.fields.end(), arguments);
+    p.printed = lightInUse;
     p.outputWidth = 3;
     return p;
 }

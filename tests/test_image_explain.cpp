@@ -81,6 +81,16 @@ TEST_CASE("image explanation: twice as bright everywhere is a factor 2", "[image
     const std::string darker = joined(explain(sphere([](glm::vec3, glm::vec3 c) { return 0.5f * c; }), ref));
     INFO(darker);
     CHECK_THAT(darker, Contains("darker than the reference by a factor 2.0"));
+    // Unlit but for the ambient term: no factor of infinity, and a flat colour is no facet.
+    const std::string unlit = joined(explain(sphere([](glm::vec3, glm::vec3) { return glm::vec3(0.002f); }), ref));
+    INFO(unlit);
+    CHECK_THAT(unlit, Contains("the object is almost unlit"));
+    CHECK_THAT(unlit, !Contains("inf") && !Contains("piecewise constant"));
+    // Twenty times too bright: clipped white, which is no facet either.
+    const std::string white = joined(explain(sphere([](glm::vec3, glm::vec3 c) { return 20.0f * c; }), ref));
+    INFO(white);
+    CHECK_THAT(white, Contains("of the object is clipped at full brightness in your render"));
+    CHECK_THAT(white, !Contains("piecewise constant"));
 }
 
 TEST_CASE("image explanation: a difference only in the highlight is said to be there", "[image][explain]") {

@@ -65,7 +65,7 @@ double flatShare(const std::vector<uint32_t>& colour, const std::vector<char>& m
 std::string percent(double share) { return std::to_string(static_cast<int>(std::lround(share * 100.0))) + "%"; }
 
 std::string format(const char* pattern, double a, double b = 0.0) {
-    char text[64];
+    char text[256];
     std::snprintf(text, sizeof text, pattern, a, b);
     return text;
 }
@@ -170,8 +170,19 @@ DifferenceStats differenceStats(const Image& render, const Image& reference, std
         stats.brighterShare = static_cast<double>(brighter) / static_cast<double>(ratios.size());
         stats.darkerShare = static_cast<double>(darker) / static_cast<double>(ratios.size());
     }
+    // Facets are measured where neither image is clipped: a clipped area is one colour too.
+    auto clipped = [](glm::vec3 c) { return std::max({c.r, c.g, c.b}) >= 254.5f / 255.0f; };
     std::vector<char> interior(n);
-    for (size_t i = 0; i < n; ++i) interior[i] = object[i] && !silhouette[i];
+    size_t clippedR = 0, clippedF = 0;
+    for (size_t i = 0; i < n; ++i) {
+        interior[i] = object[i] && !silhouette[i] && !clipped(r[i]) && !clipped(f[i]);
+        clippedR += object[i] && clipped(r[i]) ? 1 : 0;
+        clippedF += object[i] && clipped(f[i]) ? 1 : 0;
+    }
+    if (stats.objectPixels > 0) {
+        stats.clippedShareRender = static_cast<double>(clippedR) / stats.objectPixels;
+        stats.clippedShareReference = static_cast<double>(clippedF) / stats.objectPixels;
+    }
     stats.flatShareRender = flatShare(colourR, interior, w, h);
     stats.flatShareReference = flatShare(colourF, interior, w, h);
     return stats;
@@ -183,7 +194,13 @@ std::vector<std::string> describeDifference(const DifferenceStats& s) {
     // Brighter or darker: by one factor nearly everywhere, or overall.
     if (s.ratioPixels >= 50) {
         const double m = s.medianRatio;
-        if ((m >= 1.25 || m <= 0.8) && s.ratioAgreement >= 0.6) {
+        if (m < 0.1 && s.darkerShare >= 0.75) {
+            lines.push_back(format("the object is almost unlit: its lit pixels get %.2f of the reference's light (the "
+                                   "median), darker in ", m) +
+                            percent(s.darkerShare) +
+                            " of them: does the light reach the surface (its direction, N.L clamped to 0, a light "
+                            "skipped)?");
+        } else if ((m >= 1.25 || m <= 0.8) && s.ratioAgreement >= 0.6) {
             lines.push_back(std::string("the object is ") + (m > 1 ? "brighter" : "darker") + " than the reference by " +
                             (m > 1 ? format("a factor %.2f", m) : format("a factor %.2f (%.2f times its light)", 1.0 / m, m)) +
                             " over most of it (" + percent(s.ratioAgreement) +
@@ -201,6 +218,11 @@ std::vector<std::string> describeDifference(const DifferenceStats& s) {
                             "distance)");
         }
     }
+    if (s.clippedShareRender >= 0.2 && s.clippedShareRender >= 3.0 * s.clippedShareReference) {
+        lines.push_back(percent(s.clippedShareRender) + " of the object is clipped at full brightness in your render, " +
+                        "against " + percent(s.clippedShareReference) +
+                        " in the reference: far too much light arrives there");
+    }
     // Where the difference is concentrated.
     const DifferenceStats::Region* top = nullptr;
     for (const DifferenceStats::Region& region : s.regions) {
@@ -212,7 +234,8 @@ std::vector<std::string> describeDifference(const DifferenceStats& s) {
                         ", " + percent(top->areaShare) + " of the image)");
     }
     // Facets where the reference is smooth, or the reverse.
-    if (s.objectPixels >= 200) {
+    // (Not for a render that is almost unlit: a constant colour is no facet.)
+    if (s.objectPixels >= 200 && !(s.ratioPixels >= 50 && s.medianRatio < 0.25)) {
         const double fr = s.flatShareRender, ff = s.flatShareReference;
         if (fr - ff >= 0.25 && fr >= 2.0 * ff) {
             lines.push_back("your render is piecewise constant where the reference is smooth: " + percent(fr) +

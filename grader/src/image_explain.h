@@ -40,7 +40,9 @@ struct DifferenceStats {
     double difference = 0.0;  // mean largest channel difference per pixel, in [0, 1]
     // The share of the object's interior in 5x5 patches of one exact colour: high where
     // shading is piecewise constant per triangle (flat), low where it is smooth.
-    double flatShareRender = 0.0, flatShareReference = 0.0;
+    double flatShareRender = 0.0, flatShareReference = 0.0;  // clipped pixels left out
+    // The share of the object with a channel clipped at full brightness.
+    double clippedShareRender = 0.0, clippedShareReference = 0.0;
 };
 
 // `background` is the scene's background colour (linear), if it has one.

@@ -216,6 +216,10 @@ BlessOutcome blessImage(const RubricTest& test, const GradeOptions& options) {
     }
     fs::create_directories(fs::path(test.reference).parent_path());
     writePng(render, test.reference);
+    if (outcome.what == BlessOutcome::What::Changed && fs::exists(suspectsPath(test.reference))) {
+        outcome.detail += "; its seeded-bug signatures are stale now (ignored): run `cg-grade bless-suspects --only " +
+                          test.id + "`";
+    }
     return outcome;
 }
 

@@ -329,3 +329,22 @@ TEST_CASE("the A3 GLSL twins report the stub shaders' CG_TODO at their file and 
         CHECK(found);
     }
 }
+
+TEST_CASE("a vertex shader without the output the stage test reads is told which one, at its file",
+          "[glsl-stage][gl]") {
+    if (!haveGl() || !fs::is_directory(solutionShaders())) return;
+    auto context = cg::gl::OffscreenContext::create();
+    const std::string dir = cg::test::tempDir("glsl-stage-renamed-output");
+    std::string text = cg::test::readText(solutionShaders() + "/gouraud.vert");
+    for (size_t at = text.find("vColour"); at != std::string::npos; at = text.find("vColour", at)) {
+        text.replace(at, 7, "vColor");
+    }
+    cg::test::writeText(dir + "/gouraud.vert", text);
+    const Probe& p = findProbe("gouraudVertex");
+    Rng rng(2);
+    const std::vector<float> in = p.random(rng, 1).front().values;
+    std::vector<cg::gl::GlslTodo> todos;
+    const std::string message = cg::test::errorOf([&] { evaluateGlslStage(p, in.data(), 1, library(dir), todos); });
+    CHECK_THAT(message, Contains("/gouraud.vert: error: the grader reads the outputs gl_Position, vColour"));
+    CHECK_THAT(message, Contains("keep the stub's output declarations"));
+}

@@ -2,6 +2,7 @@
 // (brighter by a factor, highlights, silhouettes, facets) on synthetic images, the nearest
 // seeded bug from stored signatures (named only when close and clear, silent when stale),
 // and the dependency note of an image test.
+#include "grading.h"
 #include "image_explain.h"
 
 #include "test_support.h"
@@ -249,14 +250,17 @@ TEST_CASE("suspect evaluation: self, leave-one-out and cross-path tallies", "[im
     CHECK_THAT(describeEvaluation(e), Contains("leave-one-out"));
 }
 
+// A numeric test of `function` in `language`, as the rubric makes it.
+static RubricTest numericTest(const std::string& id, const std::string& function, const std::string& language) {
+    RubricTest t;
+    t.id = id;
+    t.kind = TestKind::Numeric;
+    t.function = function;
+    t.language = language;
+    return t;
+}
+
 TEST_CASE("an image test whose scene's functions fail says that first", "[image][explain][dependencies]") {
-    auto test = [](const std::string& id, const std::string& function, const std::string& language) {
-        RubricTest t;
-        t.id = id;
-        t.function = function;
-        t.language = language;
-        return t;
-    };
     RubricTest image;
     image.id = "A3.materials.gl";
     image.kind = TestKind::Image;
@@ -267,10 +271,10 @@ TEST_CASE("an image test whose scene's functions fail says that first", "[image]
     software.id = "A3.materials.software";
     software.path = "software";
     software.tasks = {"A3T1"};
-    const std::vector<RubricTest> all = {image, software, test("A2G1.lambert.glsl", "lambert", "glsl"),
-                                         test("A2T1.lambert.random", "lambert", "cpp"),
-                                         test("A3G1.stage.glsl", "", "glsl"),
-                                         test("A2G6.ward.glsl", "ward", "glsl")};
+    const std::vector<RubricTest> all = {image, software, numericTest("A2G1.lambert.glsl", "lambert", "glsl"),
+                                         numericTest("A2T1.lambert.random", "lambert", "cpp"),
+                                         numericTest("A3G1.stage.glsl", "", "glsl"),
+                                         numericTest("A2G6.ward.glsl", "ward", "glsl")};
     std::vector<const RubricTest*> tests;
     for (const RubricTest& t : all) tests.push_back(&t);
     std::vector<TestResult> results(all.size());
@@ -292,3 +296,33 @@ TEST_CASE("an image test whose scene's functions fail says that first", "[image]
     noteImageDependencies(tests, passed);
     CHECK(passed[0].details.empty());
 }
+
+TEST_CASE("dependency notes name only the root cause, in the test's own language", "[image][explain][dependencies]") {
+    RubricTest image;
+    image.id = "A3.shading_modes.gl";
+    image.kind = TestKind::Image;
+    image.scene = cg::test::sourcePath("meshes/scenes/a3_shading_modes.json");
+    image.path = "gl";
+    const std::vector<RubricTest> all = {image, numericTest("A3G1.illuminate.glsl", "illuminate", "glsl"),
+                                         numericTest("A3G2.flatColour.glsl", "flatColour", "glsl"),
+                                         numericTest("A3T1.illuminate.random", "illuminate", "cpp"),
+                                         numericTest("A3T2.flatColour.random", "flatColour", "cpp")};
+    std::vector<const RubricTest*> tests;
+    for (const RubricTest& t : all) tests.push_back(&t);
+    std::vector<TestResult> results(all.size());
+    for (TestResult& r : results) r.status = Status::Failed;
+    results[1].status = results[3].status = Status::Failed;
+    results[4].status = Status::Passed;  // the C++ flatColour passes: its illuminate failing is no note to it
+    results[2].details = "wrong at 3 of 500 inputs\nNaN or Inf: guard the degenerate case (a zero-length vector)\n";
+    noteImageDependencies(tests, results);
+    INFO(results[0].details);
+    // flatColour fails because illuminate does: only illuminate is named.
+    CHECK_THAT(results[0].details, Contains("your illuminate (GLSL), whose A3G1.illuminate.glsl fails"));
+    CHECK_THAT(results[0].details, !Contains("flatColour") && !Contains("A3T1"));
+    cg::grader::noteFailedDependencies(tests, results);
+    INFO(results[2].details);
+    CHECK_THAT(results[2].details, Contains("flatColour calls your illuminate, whose own tests fail (A3G1.illuminate.glsl)"));
+    CHECK_THAT(results[2].details, !Contains("A3T1") && !Contains("guard the degenerate case"));
+    CHECK_THAT(results[2].details, Contains("wrong at 3 of 500 inputs"));
+}
+

@@ -128,13 +128,16 @@ static void addNote(TestResult& result, const std::string& note) {
 
 // A function that calls another of the contract fails when that one does: say so, so
 // that the student fixes the cause first ("phong calls reflection, whose own tests fail").
+// Only tests in the same language count (a GLSL twin calls GLSL), and the note takes the
+// place of the generic NaN advice, which the dependency's failure explains better.
 void noteFailedDependencies(const std::vector<const RubricTest*>& tests, std::vector<TestResult>& results) {
-    std::map<std::string, std::vector<std::string>> failedByFunction;
+    std::map<std::pair<std::string, std::string>, std::vector<std::string>> failedByFunction;
     for (size_t i = 0; i < tests.size(); ++i) {
         if (results[i].status != Status::Passed && results[i].status != Status::Skipped && !tests[i]->function.empty()) {
-            failedByFunction[tests[i]->function].push_back(tests[i]->id);
+            failedByFunction[{tests[i]->function, tests[i]->language}].push_back(tests[i]->id);
         }
     }
+    static const std::string kGenericNan = "NaN or Inf: guard the degenerate case";
     for (size_t i = 0; i < tests.size(); ++i) {
         if (results[i].status == Status::Passed || tests[i]->function.empty()) continue;
         const Probe* probe = nullptr;
@@ -144,10 +147,16 @@ void noteFailedDependencies(const std::vector<const RubricTest*>& tests, std::ve
             continue;
         }
         for (const std::string& dependency : probe->dependsOn) {
-            auto it = failedByFunction.find(dependency);
+            auto it = failedByFunction.find({dependency, tests[i]->language});
             if (it == failedByFunction.end()) continue;
             std::string ids;
             for (const std::string& id : it->second) ids += (ids.empty() ? "" : ", ") + id;
+            std::string& details = results[i].details;
+            const size_t generic = details.find(kGenericNan);
+            if (generic != std::string::npos) {
+                const size_t end = details.find('\n', generic);
+                details.erase(generic, end == std::string::npos ? std::string::npos : end - generic + 1);
+            }
             addNote(results[i], tests[i]->function + " calls your " + dependency + ", whose own tests fail (" + ids +
                                     "): fix that first");
         }

@@ -43,6 +43,11 @@ int effectiveJobs(const GradeOptions& options);
 std::vector<TestResult> gradeTests(const std::vector<const RubricTest*>& tests, const GradeOptions& options,
                                    const std::function<void(const TestResult&, size_t done, size_t total)>& progress);
 
+// A failing test of a function that calls another contract function (Probe::dependsOn)
+// whose tests in the same language fail gets a note naming those tests, in place of the
+// generic NaN advice: "flatColour calls your illuminate, whose own tests fail (...)".
+void noteFailedDependencies(const std::vector<const RubricTest*>& tests, std::vector<TestResult>& results);
+
 struct BlessOutcome {
     std::string id;
     std::string reference;

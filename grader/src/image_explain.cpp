@@ -204,8 +204,9 @@ std::vector<std::string> describeDifference(const DifferenceStats& s) {
             lines.push_back(std::string("the object is ") + (m > 1 ? "brighter" : "darker") + " than the reference by " +
                             (m > 1 ? format("a factor %.2f", m) : format("a factor %.2f (%.2f times its light)", 1.0 / m, m)) +
                             " over most of it (" + percent(s.ratioAgreement) +
-                            " of its lit pixels within 20% of that factor): a constant factor is missing or extra "
-                            "(such as 1/pi, a light's intensity, kd or ks)");
+                            " of its lit pixels within 20% of that factor): look for a factor missing or extra "
+                            "(such as 1/pi, a light's intensity, kd or ks) or a vector that is not unit length "
+                            "(the normal, L)");
         } else if (s.totalRatio >= 1.3 && s.brighterShare >= 0.75) {
             lines.push_back(format("the object is brighter overall: %.2f times the reference's light", s.totalRatio) +
                             ", brighter in " + percent(s.brighterShare) +
@@ -613,7 +614,25 @@ void noteImageDependencies(const std::vector<const RubricTest*>& tests, std::vec
         };
         std::string notes;
         const char* pathName = image.path == "gl" ? "GLSL" : "C++";
+        // Only the root causes: a function whose failure a failing function it calls
+        // explains is left out (flatColour fails when illuminate does).
+        auto explainedByACallee = [&](const std::string& function) {
+            std::set<std::string> seen;
+            for (std::vector<std::string> todo{function}; !todo.empty();) {
+                const std::string f = todo.back();
+                todo.pop_back();
+                try {
+                    for (const std::string& d : findProbe(f).dependsOn) {
+                        if (byFunction.count(d)) return true;
+                        if (seen.insert(d).second) todo.push_back(d);
+                    }
+                } catch (const Error&) {
+                }
+            }
+            return false;
+        };
         for (const auto& [function, ids] : byFunction) {
+            if (explainedByACallee(function)) continue;
             notes += "note: this scene shades with your " + function + " (" + pathName + "), whose " + list(ids) +
                      (ids.size() > 1 ? " fail" : " fails") + ": fix that first\n";
         }

@@ -171,6 +171,8 @@ for t in dropped:
     ref = reference_of(t)
     if ref and ref not in needed:
         remove(f"grader/references/{ref}", f"reference of {vis(t)} test {t['id']}")
+    # The seeded bugs' signatures are differences from the reference: they go with it.
+    remove(f"grader/references/{t['id']}.suspects.json", f"seeded-bug signatures of {vis(t)} test {t['id']}")
 if dropped:
     rubric["tests"] = kept
     # One test a line, as in the staff rubric.

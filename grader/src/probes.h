@@ -1,7 +1,8 @@
 #pragma once
 // Probes: how the grader feeds one contract function with numbers and reads its
 // answer. A probe knows the function's inputs (named fields of floats), how to make
-// seeded random and extreme inputs for it (DESIGN.md 3.4), how to call it through a
+// seeded random and extreme inputs for it (grazing, L = V = N, L = -V, below the surface,
+// parameter extremes, a zero normal), how to call it through a
 // module's CourseApi (only the worker does that), and the usual mistakes that explain
 // a wrong answer ("suspects"), which only the parent evaluates.
 #include "cg/course_api.h"
@@ -74,7 +75,7 @@ struct Probe {
     // BRDFs: inputs for the lobe plot, labelled "lobe:<θi>:<θv>" in degrees.
     std::vector<ProbeInput> (*lobe)() = nullptr;
     std::vector<Suspect> suspects;
-    // Its GLSL twin, where the contract has one (DESIGN.md 3.3): the student file that
+    // Its GLSL twin, where the contract has one (assignments/shaders/): the student file that
     // defines it and the call, in terms of the field names (a field "m.kd" is a member
     // of a Material m). Empty for C++-only functions.
     std::string glslFile;

@@ -1,5 +1,5 @@
 // Probes of assignment 2 (assignments/include/cg/brdf.h): inputs that cover the
-// parameter ranges of DESIGN.md 3.2, extreme cases that are well defined (so that every
+// parameter ranges of assignments/include/cg/material.h, extreme cases that are well defined (so that every
 // correct implementation agrees on them; the broader extremes are checked for finiteness
 // by the property tests), and the common mistakes that explain wrong answers.
 #include "lobe.h"
@@ -122,7 +122,7 @@ Material baseMaterial() {
 // of what it reads (Phong's test has no "eta = 1e3").
 enum Reads : unsigned { kDirections = 0, kShininess = 1, kRoughness = 2, kFresnel = 4 };
 
-// The extreme cases of DESIGN.md 3.4 where the answer is well conditioned, of the
+// The extreme cases (grazing, L = V = N, L = -V, below, parameter extremes) where the answer is well conditioned, of the
 // directions and of the parameters in `reads`.
 template <unsigned reads>
 std::vector<ProbeInput> brdfExtreme() {

@@ -1,7 +1,8 @@
 // Property tests: what a reflection model must (or, as the lecture teaches, does not)
 // satisfy, checked without any reference: finiteness and non-negativity at the extreme
-// cases of DESIGN.md 3.4, reciprocity, isotropy, energy conservation (the directional
-// albedo, judged with its statistical error bound), and the Fresnel equations' physics.
+// cases (grazing, L = -V, below the surface, parameter extremes, a zero normal),
+// reciprocity, isotropy, energy conservation (the directional albedo, judged with its
+// statistical error bound), and the Fresnel equations' physics.
 // The inputs are made here; the worker evaluates the student's function; the verdict is
 // computed here.
 #include "albedo.h"
@@ -63,7 +64,7 @@ Material material(float ks, float kd) {
     return m;
 }
 
-// Every combination of the extreme parameters and directions of DESIGN.md 3.4, the
+// Every combination of the extreme parameters and directions, the
 // ill-conditioned ones included: only finiteness and signs are judged here.
 std::vector<ProbeInput> stressInputs(const Probe& probe) {
     std::vector<ProbeInput> inputs = probe.extreme();
@@ -421,7 +422,7 @@ void gradeProperty(const RubricTest& test, const GradeOptions& options, TestResu
         const char* what = property == "finite" ? "finite (no NaN, no Inf)" : "finite and non-negative";
         if (verdict.holds) {
             verdict.summary = std::string(what) + " at all " + std::to_string(b.count()) +
-                              " inputs, the extreme cases of DESIGN.md 3.4 included";
+                              " inputs, the extreme cases included (grazing, L = -V, below the surface, shininess 0 and 1e6, roughness 1e-4 and 1, eta 1e-3 to 1e3, k up to 1e3, a zero normal)";
         } else {
             verdict.summary = std::string("not ") + what + " at " + std::to_string(bad.size()) + " of " +
                               std::to_string(b.count()) + " inputs";

@@ -348,3 +348,25 @@ TEST_CASE("a vertex shader without the output the stage test reads is told which
     CHECK_THAT(message, Contains("/gouraud.vert: error: the grader reads the outputs gl_Position, vColour"));
     CHECK_THAT(message, Contains("keep the stub's output declarations"));
 }
+
+TEST_CASE("a stage shader without main() is told so at its own file, never at the grader's code",
+          "[glsl-stage][gl]") {
+    if (!haveGl() || !fs::is_directory(solutionShaders())) return;
+    auto context = cg::gl::OffscreenContext::create();
+    for (const char* function : {"gouraudVertex", "phongFragment"}) {
+        const Probe& p = findProbe(function);
+        const std::string dir = cg::test::tempDir(std::string("glsl-stage-no-main-") + function);
+        std::string text = cg::test::readText(solutionShaders() + "/" + p.glslFile);
+        const size_t at = text.find("void main()");
+        REQUIRE(at != std::string::npos);
+        text.replace(at, 11, "void mian()");
+        cg::test::writeText(dir + "/" + p.glslFile, text);
+        Rng rng(3);
+        const std::vector<float> in = p.random(rng, 1).front().values;
+        std::vector<cg::gl::GlslTodo> todos;
+        const std::string message = cg::test::errorOf([&] { evaluateGlslStage(p, in.data(), 1, library(dir), todos); });
+        INFO(function << ": " << message);
+        CHECK_THAT(message, Contains("/" + p.glslFile + ": error: this shader has no `void main()`"));
+        CHECK_THAT(message, !Contains("<grader"));
+    }
+}

@@ -289,11 +289,18 @@ std::string withoutProbeWarnings(const std::string& log) {
     return kept;
 }
 
-GLuint compileStage(const gl::ShaderSource& vs, const gl::ShaderSource& fs) {
+// `studentFile` is the student's shader whose main() the stage calls (as cgStudentMain):
+// a file without one would otherwise be told about the grader's generated code.
+GLuint compileStage(const gl::ShaderSource& vs, const gl::ShaderSource& fs, const std::string& studentFile) {
     try {
         return gl::compileProgram(vs, fs);
     } catch (const gl::ShaderError& e) {
-        throw gl::ShaderError(withoutProbeWarnings(e.what()));
+        const std::string log = withoutProbeWarnings(e.what());
+        if (log.find("cgStudentMain") != std::string::npos) {
+            throw gl::ShaderError(studentFile + ": error: this shader has no `void main()` (the stub's was deleted or "
+                                  "renamed): keep `void main()` and write the stage in it");
+        }
+        throw gl::ShaderError(log);
     }
 }
 
@@ -311,7 +318,7 @@ std::vector<float> runStage(const Probe& probe, const float* inputs, size_t coun
     todos.insert(todos.end(), vs.todos.begin(), vs.todos.end());
     todos.insert(todos.end(), fs.todos.begin(), fs.todos.end());
     StageRun run;
-    run.program = compileStage(vs, fs);
+    run.program = compileStage(vs, fs, library.resolve(probe.glslFile));
     if (probe.glslStage == GlslStage::Vertex) captureOutputs(probe, run.program, library);
 
     const std::vector<float> values = glslLayout(probe, inputs, count);

@@ -129,3 +129,14 @@ TEST_CASE("the solution passes every stage test and the stubs are told to write 
         CHECK(t["output"].get<std::string>().find("likely cause") == std::string::npos);
     }
 }
+
+TEST_CASE("a vertex stage's answer is printed with its parts named", "[probes][a3]") {
+    const std::vector<float> gouraud = {1, 2, 3, 4, 0.5f, 0.25f, 0.125f};
+    CHECK(cg::grader::findProbe("gouraudVertex").describeOutput(gouraud.data()) ==
+          "clipPosition=(1, 2, 3, 4), colour=(0.5, 0.25, 0.125)");
+    const std::vector<float> phong = {1, 2, 3, 4, 5, 6, 7, 0, 0, 1};
+    CHECK(cg::grader::findProbe("phongVertex").describeOutput(phong.data()) ==
+          "clipPosition=(1, 2, 3, 4), worldPosition=(5, 6, 7), worldNormal (its direction)=(0, 0, 1)");
+    const std::vector<float> colour = {0.5f, 0.25f, 0.125f};
+    CHECK(cg::grader::findProbe("illuminate").describeOutput(colour.data()) == "(0.5, 0.25, 0.125)");
+}

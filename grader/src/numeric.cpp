@@ -221,8 +221,8 @@ void scoreNumeric(const Probe& probe, const NumericReference& reference, const s
         std::string s = "input #" + std::to_string(i);
         if (!reference.labels[i].empty()) s += " [" + reference.labels[i] + "]";
         s += ": " + probe.describe(reference.inputs.data() + i * in) + "\n";
-        s += "    expected " + formatVector(reference.expected.data() + i * out, out) + "\n";
-        s += "    got      " + formatVector(actual.data() + i * out, out) + "\n";
+        s += "    expected " + probe.describeOutput(reference.expected.data() + i * out) + "\n";
+        s += "    got      " + probe.describeOutput(actual.data() + i * out) + "\n";
         return s;
     };
     std::string details = "worst " + describeCase(worst);

@@ -34,6 +34,16 @@ std::string Probe::describe(const float* in) const {
     return text;
 }
 
+std::string Probe::describeOutput(const float* out) const {
+    if (outputFields.empty()) return formatVector(out, outputWidth);
+    std::string text;
+    for (const Field& field : outputFields) {
+        text += (text.empty() ? "" : ", ") + std::string(field.name) + "=" + formatVector(out, field.width);
+        out += field.width;
+    }
+    return text;
+}
+
 std::vector<Field> materialFields(std::initializer_list<const char*> shown) {
     std::vector<Field> fields = {{"m.ka", 3},        {"m.kd", 3},        {"m.ks", 3}, {"m.shininess", 1},
                                  {"m.roughness", 1}, {"m.eta", 3},       {"m.k", 3},  {"m.alpha", 2}};

@@ -69,6 +69,9 @@ struct Probe {
     std::string task;      // "A1T1": the CG_TODO tag and the handout's task
     std::vector<Field> fields;
     int outputWidth = 3;
+    // The output's parts, where it has several (a vertex stage's Varyings): printed as
+    // "clipPosition=(...), colour=(...)". Empty: one vector.
+    std::vector<Field> outputFields;
     void (*evaluate)(const CourseApi& api, const float* in, float* out) = nullptr;
     std::vector<ProbeInput> (*random)(Rng& rng, int count) = nullptr;
     std::vector<ProbeInput> (*extreme)() = nullptr;
@@ -100,6 +103,8 @@ struct Probe {
     bool (*printed)(const Field& field, const float* input) = nullptr;
 
     int inputWidth() const;
+    // An answer as a student reads it: its parts named (outputFields), or one vector.
+    std::string describeOutput(const float* out) const;
     // "l=(0.1, 0.2, 0.97), n=(0, 0, 1)"
     std::string describe(const float* in) const;
 };

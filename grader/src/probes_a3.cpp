@@ -621,6 +621,7 @@ std::vector<Probe> assignment3Probes() {
 
     Probe gouraud = shadingProbe("gouraudVertex", "A3T3", {true, true, true}, {{"in.position", 3}, {"in.normal", 3}});
     gouraud.outputWidth = 7;  // clipPosition, colour: what Gouraud hands on
+    gouraud.outputFields = {{"clipPosition", 4}, {"colour", 3}};
     gouraud.evaluate = [](const CourseApi& api, const float* in, float* out) {
         const VertexArgs x = unpackVertex(in);
         const Varyings v = api.gouraudVertex(x.p.uniforms(), VertexInput{x.position, x.normal});
@@ -671,6 +672,7 @@ std::vector<Probe> assignment3Probes() {
 
     Probe phongV = shadingProbe("phongVertex", "A3T4", {true, true, false}, {{"in.position", 3}, {"in.normal", 3}});
     phongV.outputWidth = 10;  // clipPosition, worldPosition, the direction of worldNormal
+    phongV.outputFields = {{"clipPosition", 4}, {"worldPosition", 3}, {"worldNormal (its direction)", 3}};
     phongV.evaluate = [](const CourseApi& api, const float* in, float* out) {
         const VertexArgs x = unpackVertex(in);
         const Varyings v = api.phongVertex(x.p.uniforms(), VertexInput{x.position, x.normal});

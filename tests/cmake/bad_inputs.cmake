@@ -74,7 +74,9 @@ set(_compile_flags -std=c++17 -g -O1 -fno-omit-frame-pointer ${_sanitize} -fsani
     -I${_src}/framework/include -I${_src}/assignments/include -I/usr/include/stb)
 set(_warnings -Wall -Wextra -Wpedantic -Wshadow -Wno-missing-field-initializers)
 
-# One object file per source, shared by the three fuzzers.
+# One object file per source, shared by the three fuzzers. Their folder is made here:
+# Ninja makes a custom command's output folder, the Makefile generators do not.
+file(MAKE_DIRECTORY "${_fuzz_dir}/obj")
 set(_fuzz_objects "")
 function(_cg_fuzz_object out source)
   get_filename_component(_name "${source}" NAME_WE)

@@ -8,11 +8,12 @@
 //   bench-albedo                   about 15 s on two cores
 //   bench-albedo --quick           under a second (CI's smoke test)
 //   bench-albedo --impl submission
-#include "albedo.h"
+#include "probes/albedo.h"
 #include "bench_module.h"
-#include "rng.h"
+#include "probes/rng.h"
 
 #include "cg/error.h"
+#include "cg/math.h"
 
 #include <CLI/CLI.hpp>
 #include <algorithm>
@@ -33,13 +34,12 @@ using cg::grader::Lobe;
 using cg::grader::LobeShape;
 using cg::grader::Rng;
 
-constexpr double kPi = 3.14159265358979323846;
 constexpr double kBound = 0.01;  // the error the conclusion asks every estimate to stay below
 // Stratified MIS as the grader first used it: samples per case and the share of them
 // that is cosine-weighted.
 constexpr size_t kMisSamples = 2048;
 constexpr double kMisCosineShare = 0.25;
-// The grader's energy test now (grader/src/property_test.cpp): the product rule of
+// The grader's energy test now (grader/src/kinds/property_test.cpp): the product rule of
 // albedo.h with this many points a side, and its error estimate from half as many.
 constexpr size_t kGraderSide = 16;
 
@@ -86,7 +86,7 @@ std::vector<Case> makeCases(const cg::CourseApi& api) {
             m.roughness = static_cast<float>(s.shape.roughness);
             m.eta = glm::vec3(1e-3f);
             m.k = glm::vec3(0.0f);
-            const double ti = incidence * kPi / 180.0;
+            const double ti = incidence * cg::kPi / 180.0;
             cases.push_back({s.model, s.name, incidence, m, s.shape, glm::dvec3(std::sin(ti), 0.0, std::cos(ti)),
                              s.brdf, incidence == 0.0 && s.shape.kind != Lobe::Beckmann});
         }
@@ -116,7 +116,7 @@ glm::dvec3 sample(Technique t, const Case& c, Rng& rng) {
 double density(Technique t, const Case& c, glm::dvec3 v) {
     switch (t) {
         // albedo.h has no density for sampleUniform: 1/(2π) on the upper hemisphere.
-        case Technique::Uniform: return v.z > 0.0 ? 1.0 / (2.0 * kPi) : 0.0;
+        case Technique::Uniform: return v.z > 0.0 ? 1.0 / (2.0 * cg::kPi) : 0.0;
         case Technique::Cosine: return cg::grader::cosinePdf(v);
         case Technique::Lobe: break;
     }
@@ -166,7 +166,7 @@ Estimate monteCarlo(const Case& c, const std::vector<Share>& mixture, size_t sam
     return {sum / n, std::sqrt(variance), cg::bench::secondsSince(start)};
 }
 
-// The deterministic rule (albedoQuadrature, grader/src/albedo.h): a product rule on the
+// The deterministic rule (albedoQuadrature, grader/src/probes/albedo.h): a product rule on the
 // lobe sampler's unit square, n × n points, Gauss–Legendre in u1 and the trapezoid rule
 // in the periodic azimuth phi; each point weighs f cos θv / p like a lobe sample. The warp flattens the lobe, so even
 // s = 1e4 and m = 0.01 are smooth in (u1, phi); what is left are kinks, not jumps: at
@@ -273,7 +273,7 @@ int main(int argc, char** argv) {
         "D cos θh for the half vector)\n"
         "- MIS: 25%% cosine and 75%% lobe samples, each weighted by the mixture density (balance heuristic), "
         "standard error from the two strata\n"
-        "- quadrature: deterministic, the grader's rule (albedoQuadrature, grader/src/albedo.h); Gauss-Legendre in "
+        "- quadrature: deterministic, the grader's rule (albedoQuadrature, grader/src/probes/albedo.h); Gauss-Legendre in "
         "u1 × trapezoid rule in φ (√N × √N points) on the lobe sampler's unit square (u1 → polar angle about R(L) "
         "for Phong, of the half vector about N otherwise), weight f cos θv / p. The warp flattens the lobe; the "
         "horizon and G leave kinks, not jumps.\n\n");

@@ -7,10 +7,11 @@
 //   bench-fresnel --quick    a tenth of that (CI's smoke test)
 //   bench-fresnel --impl submission
 #include "bench_module.h"
-#include "rng.h"
+#include "probes/rng.h"
 
 #include "cg/error.h"
 #include "cg/material_presets.h"
+#include "cg/math.h"
 
 #include <CLI/CLI.hpp>
 #include <algorithm>
@@ -21,7 +22,6 @@
 
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 constexpr int kSteps = 900;  // θ from 0 to 90° in 0.1° steps
 const char* const kChannel[] = {"R", "G", "B"};
 
@@ -43,7 +43,7 @@ Errors compare(Exact exact, Schlick schlick) {
     Errors e;
     for (int step = 0; step <= kSteps; ++step) {
         const double degrees = 90.0 * step / kSteps;
-        const float c = static_cast<float>(std::cos(degrees * kPi / 180.0));
+        const float c = static_cast<float>(std::cos(degrees * cg::kPi / 180.0));
         const double error = static_cast<double>(schlick(c)) - exact(c);
         if (std::fabs(error) > std::fabs(e.largest)) {
             e.largest = error;

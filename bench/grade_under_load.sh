@@ -3,7 +3,7 @@
 # run beside them (a class batch, a shared CI runner) must score full marks every time,
 # and an endless loop must still end within its bound. The time limits are CPU time of
 # each test's worker, which the load does not shorten; the wall clock is only a
-# backstop (grader/src/worker_client.h).
+# backstop (grader/src/worker/client.h).
 #
 #   bench/grade_under_load.sh [BUILD] [--runs N] [--load K] [--jobs J]
 #

@@ -27,7 +27,7 @@ set_property(GLOBAL PROPERTY CG_COURSE_MODULES "")
 
 # The framework's glue in every module (the exported function table, the model
 # dispatch, the record of CG_TODOs), compiled once for all of them; the caged builds
-# of submissions (grader/src/build_main.cpp) link these same objects.
+# of submissions (grader/src/submission/build_main.cpp) link these same objects.
 function(_cg_add_glue name)
   add_library(${name} OBJECT
     "${CMAKE_SOURCE_DIR}/framework/course/dispatch.cpp"
@@ -92,7 +92,7 @@ endfunction()
 
 # A submission from outside the tree (a staff build with -DCG_SUBMISSION_DIR=/path/to/alice):
 # its code is the student's, so it is built by cg-build-submission in its cage
-# (grader/src/build_main.cpp), never by this build's own compiler rules. The module and
+# (grader/src/submission/build_main.cpp), never by this build's own compiler rules. The module and
 # the staged shaders land in <build>/caged/<name>/. A file that does not compile fails
 # the build with the compiler's messages.
 function(cg_add_caged_course_module name dir)

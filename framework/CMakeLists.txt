@@ -46,6 +46,7 @@ add_library(cg STATIC
   src/scene.cpp
   src/course.cpp
   src/environment.cpp
+  src/lobe.cpp
   src/parallel.cpp
   src/raster/pipeline.cpp
   src/raster/rasterizer.cpp

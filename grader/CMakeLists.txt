@@ -1,27 +1,32 @@
 # The grader: cg-grade (scores, writes the results) and cg-grade-worker (runs one
 # test of a course module in a child process). cg-grade never loads student code.
+# Its folders follow a grading from start to end (docs/ARCHITECTURE.md, "The grader"):
+# the rubric names the tests; grading/ runs them; each test kind (kinds/) asks a worker
+# for raw results (worker/: the client in cg-grade, the protocol, the sandbox, the child
+# process) and scores them against the probes' references (probes/); reports/ writes
+# what came out. submission/ stages and builds a submission in the same cage.
 add_library(cg_grader STATIC
-  src/albedo.cpp
-  src/child.cpp
-  src/grading.cpp
-  src/image_explain.cpp
-  src/image_test.cpp
-  src/lobe.cpp
-  src/numeric.cpp
-  src/numeric_test.cpp
-  src/probes.cpp
-  src/probes_a1.cpp
-  src/probes_a2.cpp
-  src/probes_a3.cpp
-  src/probes_a3_glsl.cpp
-  src/property_test.cpp
-  src/protocol.cpp
-  src/report.cpp
-  src/rubric.cpp
-  src/sandbox.cpp
-  src/stage.cpp
-  src/text.cpp
-  src/worker_client.cpp
+  src/rubric/rubric.cpp
+  src/grading/grading.cpp
+  src/kinds/numeric.cpp
+  src/kinds/numeric_test.cpp
+  src/kinds/image_test.cpp
+  src/kinds/image_explain.cpp
+  src/kinds/property_test.cpp
+  src/probes/probes.cpp
+  src/probes/probes_a1.cpp
+  src/probes/probes_a2.cpp
+  src/probes/probes_a3.cpp
+  src/probes/probes_a3_glsl.cpp
+  src/probes/albedo.cpp
+  src/probes/lobe.cpp
+  src/worker/client.cpp
+  src/worker/protocol.cpp
+  src/worker/sandbox.cpp
+  src/worker/child.cpp
+  src/reports/report.cpp
+  src/common/text.cpp
+  src/submission/stage.cpp
 )
 target_include_directories(cg_grader PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/src")
 target_link_libraries(cg_grader PUBLIC cg Threads::Threads)
@@ -31,7 +36,7 @@ add_executable(cg-grade src/grade_main.cpp)
 target_link_libraries(cg-grade PRIVATE cg_grader CLI11::CLI11)
 cg_warnings(cg-grade)
 
-add_executable(cg-grade-worker src/worker_main.cpp src/worker_glsl.cpp src/glsl_stage.cpp)
+add_executable(cg-grade-worker src/worker/main.cpp src/worker/glsl.cpp src/worker/glsl_stage.cpp)
 target_link_libraries(cg-grade-worker PRIVATE cg_grader)
 cg_warnings(cg-grade-worker)
 # cg-grade runs the worker; building one builds the other.
@@ -39,10 +44,10 @@ add_dependencies(cg-grade cg-grade-worker)
 
 # Builds a submission's module in a cage (scripts/grade-class.sh, Gradescope's
 # run_autograder, a staff build with -DCG_SUBMISSION_DIR outside the tree).
-add_executable(cg-build-submission src/build_main.cpp)
+add_executable(cg-build-submission src/submission/build_main.cpp)
 target_link_libraries(cg-build-submission PRIVATE cg_grader CLI11::CLI11)
 cg_warnings(cg-build-submission)
 add_dependencies(cg-build-submission ${CG_CAGE_GLUE})
 
-# The HTML report (grader/src/html_report.cpp), in its own file.
+# The HTML report (grader/src/reports/html_report.cpp), in its own file.
 include("${CMAKE_CURRENT_SOURCE_DIR}/html_report.cmake" OPTIONAL)

@@ -1,4 +1,4 @@
-// The compiler's cage (cg-build-submission, grader/src/build_main.cpp): a submission is
+// The compiler's cage (cg-build-submission, grader/src/submission/build_main.cpp): a submission is
 // staged and compiled so that nothing it names at compile time reaches the grader's
 // tree, a classmate's files, /dev or /proc, and a compile that would run for ever or
 // eat the machine stops at its limits as a compile error. The attacks are the entries

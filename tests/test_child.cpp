@@ -1,8 +1,8 @@
 // The grader's child processes: crashes, time limits, floods of output and stray
 // grandchildren cost the child, never the parent; and the result channel's framing.
-#include "child.h"
-#include "protocol.h"
-#include "sandbox.h"
+#include "worker/child.h"
+#include "worker/protocol.h"
+#include "worker/sandbox.h"
 #include "test_support.h"
 
 #include <catch2/catch.hpp>

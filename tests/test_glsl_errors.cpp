@@ -4,7 +4,7 @@
 // two programs end to end.
 #include "cg/gl/context.h"
 #include "cg/gl/shader.h"
-#include "glsl_stage.h"
+#include "worker/glsl_stage.h"
 #include "test_support.h"
 
 #include <catch2/catch.hpp>

@@ -1,11 +1,11 @@
-// The GLSL stage harness (grader/src/glsl_stage.h) on hand-made probes: the solution's
+// The GLSL stage harness (grader/src/worker/glsl_stage.h) on hand-made probes: the solution's
 // shading.glsl, flat.vert, gouraud.vert, phong.vert and phong.frag agree with the C++
 // solution on seeded inputs, the stubs report their CG_TODO at file:line, and a compile
 // error in a student's file is reported there.
 #include "cg/course.h"
 #include "cg/gl/context.h"
 #include "cg/runtime_config.h"
-#include "glsl_stage.h"
+#include "worker/glsl_stage.h"
 #include "test_support.h"
 
 #include <catch2/catch.hpp>

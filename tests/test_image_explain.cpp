@@ -1,9 +1,9 @@
-// Tests of grader/src/image_explain.h: what an image test's difference shows in numbers
+// Tests of grader/src/kinds/image_explain.h: what an image test's difference shows in numbers
 // (brighter by a factor, highlights, silhouettes, facets) on synthetic images, the nearest
 // seeded bug from stored signatures (named only when close and clear, silent when stale),
 // and the dependency note of an image test.
-#include "grading.h"
-#include "image_explain.h"
+#include "grading/grading.h"
+#include "kinds/image_explain.h"
 
 #include "test_support.h"
 

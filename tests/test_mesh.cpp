@@ -7,6 +7,7 @@
 
 #include "cg/error.h"
 #include "cg/mesh.h"
+#include "cg/math.h"
 
 #include <glm/geometric.hpp>
 
@@ -27,7 +28,6 @@ using Catch::Matchers::StartsWith;
 
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 
 std::string dataFile(const std::string& name) { return std::string(CG_TEST_DATA_DIR) + "/obj/" + name; }
 std::string meshFile(const std::string& name) { return std::string(CG_TEST_SOURCE_DIR) + "/meshes/obj/" + name; }
@@ -150,7 +150,7 @@ TEST_CASE("mesh: uv sphere has analytic normals, CCW triangles and Euler charact
 
 TEST_CASE("mesh: uv sphere area converges to 4 pi r^2", "[mesh]") {
     const float radius = 1.5f;
-    const double exact = 4.0 * kPi * radius * radius;
+    const double exact = 4.0 * cg::kPi * radius * radius;
     double previousError = exact;
     for (int segments : {8, 16, 32, 64, 128, 256}) {
         const double error = exact - totalArea(cg::makeUvSphere(segments, segments / 2, radius));
@@ -259,7 +259,7 @@ TEST_CASE("mesh: torus normals point away from the tube centre, Euler characteri
         }
     }
     // Its area tends to 4 pi^2 R r (Pappus).
-    CHECK(totalArea(cg::makeTorus(2.0f, 0.5f, 256, 128)) == Approx(4.0 * kPi * kPi * 2.0 * 0.5).epsilon(1e-3));
+    CHECK(totalArea(cg::makeTorus(2.0f, 0.5f, 256, 128)) == Approx(4.0 * cg::kPi * cg::kPi * 2.0 * 0.5).epsilon(1e-3));
 }
 
 TEST_CASE("mesh: procedural meshes reject bad arguments, naming the argument", "[mesh]") {
@@ -373,7 +373,7 @@ TEST_CASE("mesh: obj quads and convex n-gons are triangulated", "[mesh][obj]") {
     CHECK(ngons.triangleCount() == 3 + 4);
     // Pentagon of circumradius 1: (5/2) sin 72 deg; the hexagon: 3. Equal areas
     // summed with and without orientation: no triangle is missing or flipped.
-    const double area = 2.5 * std::sin(2.0 * kPi / 5.0) + 3.0;
+    const double area = 2.5 * std::sin(2.0 * cg::kPi / 5.0) + 3.0;
     CHECK(totalArea(ngons) == Approx(area).epsilon(1e-5));
     glm::dvec3 oriented(0.0);
     for (const glm::uvec3& t : ngons.triangles) oriented += 0.5 * areaVector(ngons, t);

@@ -1,9 +1,9 @@
 // Numeric scoring: tolerances, the worst input, the likely cause; the reference files;
 // the rubric's checks and test selection.
 #include "cg/error.h"
-#include "numeric.h"
-#include "probes.h"
-#include "rubric.h"
+#include "kinds/numeric.h"
+#include "probes/probes.h"
+#include "rubric/rubric.h"
 #include "test_support.h"
 
 #include <catch2/catch.hpp>

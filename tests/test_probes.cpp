@@ -1,13 +1,13 @@
 // The grader's probes and samplers: GLSL probes generated for every function that has a
 // GLSL twin, lobe plots, the samplers the energy test relies on, and the rubric's kinds.
-#include "albedo.h"
+#include "probes/albedo.h"
 #include "cg/error.h"
 #include "cg/scene.h"
-#include "lobe.h"
-#include "probes.h"
-#include "rubric.h"
+#include "probes/lobe.h"
+#include "probes/probes.h"
+#include "rubric/rubric.h"
 #include "test_support.h"
-#include "worker_glsl.h"
+#include "worker/glsl.h"
 
 #include <catch2/catch.hpp>
 #include <cmath>
@@ -48,7 +48,7 @@ TEST_CASE("GLSL probes call the student's function with every field in place", "
 }
 
 TEST_CASE("lobe samples sweep the plane of incidence and plots show both lobes", "[probes]") {
-    const auto samples = lobeSamples({30.0f}, 5);
+    const auto samples = cg::lobeSamples({30.0f}, 5);
     REQUIRE(samples.size() == 5);
     CHECK(samples[0].viewDegrees == Approx(-90.0f));
     CHECK(samples[4].viewDegrees == Approx(90.0f));

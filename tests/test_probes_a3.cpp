@@ -1,10 +1,10 @@
-// Assignment 3's stage tests (grader/src/probes_a3.cpp): the inputs a student reads, each
+// Assignment 3's stage tests (grader/src/probes/probes_a3.cpp): the inputs a student reads, each
 // suspect named for its own mistake and for no other's, the solution at full marks and
 // the stubs told "not implemented" without a likely cause.
 #include "grade_support.h"
-#include "numeric.h"
-#include "probes.h"
-#include "rubric.h"
+#include "kinds/numeric.h"
+#include "probes/probes.h"
+#include "rubric/rubric.h"
 #include "test_support.h"
 
 #include <catch2/catch.hpp>

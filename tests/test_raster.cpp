@@ -24,6 +24,7 @@
 #include "cg/image.h"
 #include "cg/mesh.h"
 #include "cg/raster/rasterizer.h"
+#include "cg/math.h"
 
 using cg::raster::DrawOptions;
 using cg::raster::Interpolation;
@@ -32,7 +33,6 @@ using cg::raster::Vertex;
 
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 
 glm::vec3 white(const float*, uint32_t, const void*) {
     return glm::vec3(1.0f);
@@ -211,7 +211,7 @@ TEST_CASE(
             const int spokes = 24;
             for (int i = 0; i < spokes; ++i) {
                 // Spokes every 15 degrees (some horizontal, vertical, at 45 degrees), far out.
-                const double a = 2.0 * kPi * i / spokes;
+                const double a = 2.0 * cg::kPi * i / spokes;
                 vertices.push_back(
                     atPixel(width, height, centre.x + 300.0 * std::cos(a), centre.y + 300.0 * std::sin(a)));
             }

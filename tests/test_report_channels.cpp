@@ -1,13 +1,13 @@
 // Every channel a report goes out on (results.json, junit.xml, index.html, the terminal)
-// bounded and clean whatever a submission prints or throws (grader/src/text.h), and a
+// bounded and clean whatever a submission prints or throws (grader/src/common/text.h), and a
 // hidden test's references, inputs and images in none that a student may read, while
 // --staff-report has them all.
 #include "grade_support.h"
-#include "html_report.h"
-#include "protocol.h"
-#include "report.h"
+#include "reports/html_report.h"
+#include "worker/protocol.h"
+#include "reports/report.h"
 #include "test_support.h"
-#include "text.h"
+#include "common/text.h"
 
 #include <algorithm>
 #include <catch2/catch.hpp>

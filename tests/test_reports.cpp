@@ -2,7 +2,7 @@
 // looked at in headless Chromium), JUnit XML, Gradescope's results.json against the
 // fields of Gradescope's specification of results.json, and that gradings repeat exactly.
 #include "grade_support.h"
-#include "html_report.h"
+#include "reports/html_report.h"
 #include "test_support.h"
 
 #include "cg/image.h"

@@ -9,6 +9,7 @@
 #include "cg/image_compare.h"
 
 #include "cg/error.h"
+#include "cg/math.h"
 
 #include <glm/common.hpp>
 #include <glm/mat3x3.hpp>
@@ -26,7 +27,6 @@ namespace cg {
 
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 
 // --- Constants, as published -----------------------------------------------------
 

@@ -1,6 +1,7 @@
 #include "cg/mesh.h"
 
 #include "cg/error.h"
+#include "cg/math.h"
 
 #include <glm/common.hpp>
 #include <glm/geometric.hpp>
@@ -29,7 +30,6 @@ namespace cg {
 
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 
 [[noreturn]] void badArgument(const char* function, const std::string& what) {
     throw Error(std::string(function) + ": " + what);

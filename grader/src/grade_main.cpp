@@ -20,12 +20,12 @@
 // test lost points (for CI checks).
 #include "cg/error.h"
 #include "cg/runtime_config.h"
-#include "grading.h"
-#include "html_report.h"
-#include "image_explain.h"
-#include "report.h"
-#include "rubric.h"
-#include "sandbox.h"
+#include "grading/grading.h"
+#include "reports/html_report.h"
+#include "kinds/image_explain.h"
+#include "reports/report.h"
+#include "rubric/rubric.h"
+#include "worker/sandbox.h"
 
 #include <CLI/CLI.hpp>
 #include <algorithm>

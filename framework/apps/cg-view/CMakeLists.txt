@@ -19,7 +19,7 @@ add_executable(cg-view
   scene_view.cpp
   shader_watch.cpp
   window.cpp)
-target_link_libraries(cg-view PRIVATE cg cg_grader cg_imgui_backends CLI11::CLI11)
+target_link_libraries(cg-view PRIVATE cg cg_imgui_backends CLI11::CLI11)
 cg_warnings(cg-view)
 # The modules cg-view loads at run time (the software path and the plots call their C++
 # functions); defined later in the top-level CMakeLists.txt, resolved when generating.

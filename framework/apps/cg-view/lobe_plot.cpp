@@ -1,6 +1,7 @@
 #include "lobe_plot.h"
 
-#include "lobe.h"  // the grader's samples of the plane of incidence
+#include "cg/lobe.h"  // the grader's samples of the plane of incidence
+#include "cg/math.h"
 
 #include <algorithm>
 #include <cmath>
@@ -11,8 +12,6 @@ namespace cg::view {
 
 namespace {
 
-constexpr float kPi = 3.14159265358979f;
-constexpr float kDegrees = kPi / 180.0f;
 constexpr int kLobeSteps = 181;
 
 // The shape of the lobe, not its colour (as the grader's SVG plots do).
@@ -33,7 +32,7 @@ LobeCurve lobeCurve(const CourseModule& course, ReflectionModel model, const Mat
                     float incidenceDegrees, const std::string& label, unsigned colour) {
     LobeCurve curve{label, colour, {}};
     const glm::vec3 n(0.0f, 0.0f, 1.0f);
-    for (const grader::LobeSample& s : grader::lobeSamples({incidenceDegrees}, kLobeSteps)) {
+    for (const LobeSample& s : lobeSamples({incidenceDegrees}, kLobeSteps)) {
         const glm::vec3 f = course.api().evaluateBrdf(model, material, n, s.l, s.v);
         const float value = magnitude(f) * std::max(0.0f, s.v.z);
         // A NaN or Inf from a broken BRDF would wreck the scale: drawn as 0, the panel's
@@ -50,11 +49,11 @@ void drawLobePlot(const std::vector<LobeCurve>& curves, float incidenceDegrees, 
     ImDrawList* draw = ImGui::GetWindowDrawList();
     const ImVec2 centre(origin.x + width * 0.5f, origin.y + radius + 6.0f);
     auto at = [&](float degrees, float r) {
-        return ImVec2(centre.x + r * std::sin(degrees * kDegrees), centre.y - r * std::cos(degrees * kDegrees));
+        return ImVec2(centre.x + r * std::sin(degrees * kRadiansPerDegree), centre.y - r * std::cos(degrees * kRadiansPerDegree));
     };
     draw->AddRectFilled(origin, ImVec2(origin.x + width, origin.y + radius + 12.0f), IM_COL32(24, 24, 28, 255));
     for (float f : {0.25f, 0.5f, 0.75f, 1.0f}) {
-        draw->PathArcTo(centre, f * radius, kPi, 2.0f * kPi, 48);
+        draw->PathArcTo(centre, f * radius, kPiF, 2.0f * kPiF, 48);
         draw->PathStroke(IM_COL32(70, 70, 78, 255), false, 1.0f);
     }
     draw->AddLine(at(-90.0f, radius), at(90.0f, radius), IM_COL32(130, 130, 140, 255));
@@ -89,12 +88,12 @@ void drawLobePlot(const std::vector<LobeCurve>& curves, float incidenceDegrees, 
 Image litSphere(const CourseModule& course, ReflectionModel model, const Material& material,
                 float incidenceDegrees, glm::vec3 ambient, int size) {
     Image image(size, size, glm::vec3(0.03f));
-    const float t = incidenceDegrees * kDegrees;
+    const float t = incidenceDegrees * kRadiansPerDegree;
     // Up and to the left of the viewer, at the lobe plot's angle from the view direction.
     const glm::vec3 l = glm::normalize(glm::vec3(-0.8f * std::sin(t), 0.6f * std::sin(t), std::cos(t)));
     const glm::vec3 v(0.0f, 0.0f, 1.0f);  // orthographic: the same direction everywhere
     // Irradiance π: a white Lambertian surface facing the light has radiance 1.
-    const float irradiance = kPi;
+    const float irradiance = kPiF;
     for (int y = 0; y < size; ++y) {
         for (int x = 0; x < size; ++x) {
             const float px = (2.0f * (static_cast<float>(x) + 0.5f) / static_cast<float>(size)) - 1.0f;

@@ -18,7 +18,7 @@ struct LobeCurve {
     std::vector<float> values;  // f_r·cos θv, mean of the channels, θv from −90° to 90°
 };
 
-// The grader's plane of incidence (grader/src/lobe.h): n = +z, the light at
+// The grader's plane of incidence (cg/lobe.h): n = +z, the light at
 // `incidenceDegrees` from −x, the viewer sweeping θv.
 LobeCurve lobeCurve(const CourseModule& course, ReflectionModel model, const Material& material,
                     float incidenceDegrees, const std::string& label, unsigned colour);

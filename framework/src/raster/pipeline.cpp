@@ -2,6 +2,7 @@
 
 #include "cg/environment.h"
 #include "cg/parallel.h"
+#include "cg/math.h"
 
 #include <glm/glm.hpp>
 #include <glm/gtc/matrix_inverse.hpp>
@@ -10,7 +11,6 @@ namespace cg::raster {
 
 namespace {
 
-constexpr float kPi = 3.14159265358979323846f;
 
 // What a fragment stage reads; it lives until the frame is resolved.
 struct DrawData {
@@ -49,10 +49,10 @@ glm::vec3 mirrorFragment(const float* a, uint32_t, const void* user) {
         const glm::vec3 toLight = u.pointLights[i].position - p;
         const float d2 = std::max(glm::dot(toLight, toLight), 1e-12f);
         const glm::vec3 l = toLight / std::sqrt(d2);
-        colour += u.material.kd / kPi * u.pointLights[i].intensity / d2 * std::max(glm::dot(n, l), 0.0f);
+        colour += u.material.kd / kPiF * u.pointLights[i].intensity / d2 * std::max(glm::dot(n, l), 0.0f);
     }
     for (int i = 0; i < u.directionalLightCount; ++i) {
-        colour += u.material.kd / kPi * u.directionalLights[i].irradiance *
+        colour += u.material.kd / kPiF * u.directionalLights[i].irradiance *
                   std::max(glm::dot(n, u.directionalLights[i].direction), 0.0f);
     }
     const glm::vec3 r = d.api->reflection(v, n);

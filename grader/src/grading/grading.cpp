@@ -1,0 +1,233 @@
+#include "grading/grading.h"
+
+#include "cg/error.h"
+#include "kinds/image_explain.h"
+#include "kinds/kinds.h"
+#include "worker/client.h"
+#include "worker/sandbox.h"
+
+#include "probes/probes.h"
+
+#include <atomic>
+#include <map>
+#include <chrono>
+#include <csignal>
+#include <cmath>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <mutex>
+#include <set>
+#include <thread>
+
+namespace cg::grader {
+
+namespace fs = std::filesystem;
+
+const char* toString(Status status) {
+    switch (status) {
+        case Status::Passed: return "passed";
+        case Status::Failed: return "failed";
+        case Status::NotImplemented: return "not implemented";
+        case Status::Crashed: return "crashed";
+        case Status::TimedOut: return "timed out";
+        case Status::Skipped: return "skipped";
+        case Status::Error: return "error";
+    }
+    return "?";
+}
+
+SandboxPolicy sandboxPolicy(const GradeOptions& options, const std::vector<const RubricTest*>& tests) {
+    SandboxPolicy policy;
+    const RuntimeConfig& c = options.config;
+    // The worker and the one module it grades: not the build folder, where the other
+    // modules are (the solution's among them, in a staff build), which a submission
+    // could otherwise dlopen() and forward its calls to.
+    policy.executable.push_back(options.workerPath);
+    policy.readable.push_back(options.module.library);
+    for (const char* dir : {"/framework/shaders", "/assignments", "/meshes"}) policy.readable.push_back(c.sourceDir + dir);
+    for (const std::string& dir : options.module.shaderDirs) policy.readable.push_back(dir);
+    policy.readable.push_back(c.configPath);
+    for (const RubricTest* t : tests) {
+        if (!t->scene.empty()) policy.readable.push_back(fs::path(t->scene).parent_path().string());
+    }
+    return policy;
+}
+
+std::string safeFileName(const std::string& id) {
+    std::string name = id;
+    for (char& c : name) {
+        if (!std::isalnum(static_cast<unsigned char>(c)) && c != '.' && c != '-' && c != '_') c = '_';
+    }
+    return name;
+}
+
+namespace {
+
+TestResult gradeOne(const RubricTest& test, const GradeOptions& options) {
+    TestResult result;
+    result.id = test.id;
+    result.name = test.name;
+    result.assignment = test.assignment;
+    result.visibility = test.visibility;
+    result.function = test.function;
+    result.property = test.property;
+    result.expectHolds = test.expectHolds;
+    result.maxScore = test.points;
+    const auto start = std::chrono::steady_clock::now();
+    if (!test.problem.empty()) {
+        result.status = Status::Error;
+        result.summary = "the rubric entry is malformed: " + test.problem;
+    } else {
+        try {
+            switch (test.kind) {
+                case TestKind::Numeric: gradeNumeric(test, options, result); break;
+                case TestKind::Image: gradeImage(test, options, result); break;
+                case TestKind::Property: gradeProperty(test, options, result); break;
+            }
+        } catch (const std::exception& e) {
+            result.status = Status::Error;
+            result.summary = std::string("the grader could not run this test: ") + e.what();
+        }
+    }
+    result.score = result.status == Status::Passed ? test.points : 0.0;
+    result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    return result;
+}
+
+template <typename Result, typename Work>
+std::vector<Result> runPool(const std::vector<const RubricTest*>& tests, int jobs, Work work,
+                            const std::function<void(const Result&, size_t, size_t)>& progress) {
+    std::vector<Result> results(tests.size());
+    std::atomic<size_t> next{0};
+    std::mutex mutex;
+    size_t done = 0;
+    auto loop = [&] {
+        for (size_t i; (i = next.fetch_add(1)) < tests.size();) {
+            results[i] = work(*tests[i]);
+            std::lock_guard<std::mutex> lock(mutex);
+            ++done;
+            if (progress) progress(results[i], done, tests.size());
+        }
+    };
+    std::vector<std::thread> threads;
+    const int n = std::max(1, std::min<int>(jobs, static_cast<int>(tests.size())));
+    for (int t = 1; t < n; ++t) threads.emplace_back(loop);
+    loop();
+    for (std::thread& t : threads) t.join();
+    return results;
+}
+
+}  // namespace
+
+// Appends a line of notes to a test's details, on a line of its own.
+static void addNote(TestResult& result, const std::string& note) {
+    if (!result.details.empty() && result.details.back() != '\n') result.details += '\n';
+    result.details += "note: " + note + "\n";
+}
+
+// A function that calls another of the contract fails when that one does: say so, so
+// that the student fixes the cause first ("phong calls reflection, whose own tests fail").
+// Only tests in the same language count (a GLSL twin calls GLSL), and the note takes the
+// place of the generic NaN advice, which the dependency's failure explains better.
+void noteFailedDependencies(const std::vector<const RubricTest*>& tests, std::vector<TestResult>& results) {
+    std::map<std::pair<std::string, std::string>, std::vector<std::string>> failedByFunction;
+    for (size_t i = 0; i < tests.size(); ++i) {
+        if (results[i].status != Status::Passed && results[i].status != Status::Skipped && !tests[i]->function.empty()) {
+            failedByFunction[{tests[i]->function, tests[i]->language}].push_back(tests[i]->id);
+        }
+    }
+    static const std::string kGenericNan = "NaN or Inf: guard the degenerate case";
+    for (size_t i = 0; i < tests.size(); ++i) {
+        if (results[i].status == Status::Passed || tests[i]->function.empty()) continue;
+        const Probe* probe = nullptr;
+        try {
+            probe = &findProbe(tests[i]->function);
+        } catch (const Error&) {
+            continue;
+        }
+        for (const std::string& dependency : probe->dependsOn) {
+            auto it = failedByFunction.find({dependency, tests[i]->language});
+            if (it == failedByFunction.end()) continue;
+            std::string ids;
+            for (const std::string& id : it->second) ids += (ids.empty() ? "" : ", ") + id;
+            std::string& details = results[i].details;
+            const size_t generic = details.find(kGenericNan);
+            if (generic != std::string::npos) {
+                const size_t end = details.find('\n', generic);
+                details.erase(generic, end == std::string::npos ? std::string::npos : end - generic + 1);
+            }
+            addNote(results[i], tests[i]->function + " calls your " + dependency + ", whose own tests fail (" + ids +
+                                    "): fix that first");
+        }
+    }
+}
+
+int effectiveJobs(const GradeOptions& options) {
+    // Without a process count per worker, one test's fork bomb would starve the tests
+    // beside it: then they run one at a time (the sandbox line says so).
+    if (options.sandbox && !options.sandbox->separatesProcesses()) return 1;
+    return std::max(1, options.jobs);
+}
+
+std::vector<TestResult> gradeTests(const std::vector<const RubricTest*>& tests, const GradeOptions& options,
+                                   const std::function<void(const TestResult&, size_t, size_t)>& progress) {
+    const int jobs = effectiveJobs(options);
+    std::vector<TestResult> results = runPool<TestResult>(
+        tests, jobs, [&](const RubricTest& t) { return gradeOne(t, options); }, progress);
+    // The time limits are CPU time, which tests beside it cannot steal; the wall-clock
+    // backstop can be reached by an honest test on a machine loaded many times over.
+    // Each test stopped by the wall clock runs once more with nothing beside it, and only
+    // that run counts. The reruns are bounded (kRetryBudgetSeconds of wall limits in
+    // all), so that a submission whose every test sleeps costs one pass, not two.
+    if (jobs > 1) {
+        constexpr double kRetryBudgetSeconds = 60.0;
+        double budget = kRetryBudgetSeconds;
+        for (size_t i = 0; i < tests.size(); ++i) {
+            if (results[i].status != Status::TimedOut || !results[i].wallTimeout) continue;
+            const double limit = wallLimit(*tests[i], options);
+            if (limit > budget) {
+                addNote(results[i], "not run again alone: the reruns' time is spent");
+                continue;
+            }
+            budget -= limit;
+            TestResult again = gradeOne(*tests[i], options);
+            if (again.status == Status::TimedOut) {
+                again.summary += " (also when run alone)";
+            } else {
+                addNote(again, "it ran out of wall-clock time while other tests ran beside it, and this is its run alone");
+            }
+            results[i] = again;
+            if (progress) progress(results[i], 0, tests.size());
+        }
+    }
+    noteFailedDependencies(tests, results);
+    noteImageDependencies(tests, results);
+    return results;
+}
+
+std::vector<BlessOutcome> blessTests(const std::vector<const RubricTest*>& tests, const GradeOptions& options) {
+    return runPool<BlessOutcome>(
+        tests, effectiveJobs(options),
+        [&](const RubricTest& test) {
+            BlessOutcome outcome;
+            try {
+                if (!test.problem.empty()) throw Error("the rubric entry is malformed: " + test.problem);
+                if (test.kind == TestKind::Property) {
+                    outcome.what = BlessOutcome::What::Unchanged;
+                    outcome.detail = "a property test needs no reference";
+                } else {
+                    outcome = test.kind == TestKind::Numeric ? blessNumeric(test, options) : blessImage(test, options);
+                }
+            } catch (const std::exception& e) {
+                outcome.what = BlessOutcome::What::Failed;
+                outcome.detail = e.what();
+            }
+            outcome.id = test.id;
+            outcome.reference = test.reference;
+            return outcome;
+        },
+        {});
+}
+
+}  // namespace cg::grader

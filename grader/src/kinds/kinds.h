@@ -1,0 +1,23 @@
+#pragma once
+// The kinds of test the rubric knows, each graded and blessed in its own file.
+#include "grading/options.h"
+#include "grading/result.h"
+#include "rubric/rubric.h"
+
+namespace cg::grader {
+
+// A test id as a file name in the report folder.
+std::string safeFileName(const std::string& id);
+
+// numeric_test.cpp: a contract function at stored inputs against the solution's values.
+void gradeNumeric(const RubricTest& test, const GradeOptions& options, TestResult& result);
+BlessOutcome blessNumeric(const RubricTest& test, const GradeOptions& options);
+
+// image_test.cpp: a rendered scene against its reference image.
+void gradeImage(const RubricTest& test, const GradeOptions& options, TestResult& result);
+BlessOutcome blessImage(const RubricTest& test, const GradeOptions& options);
+
+// property_test.cpp: properties that need no reference (reciprocity, energy, ...).
+void gradeProperty(const RubricTest& test, const GradeOptions& options, TestResult& result);
+
+}  // namespace cg::grader

@@ -1,0 +1,73 @@
+#pragma once
+// The parent's side of a test run: it sends a request to cg-grade-worker (a child
+// process), gets raw values back, and explains every way the run can go wrong
+// (a crash, a time limit, an early exit, a malformed answer) in the test's result.
+#include "worker/child.h"
+#include "grading/options.h"
+#include "grading/result.h"
+#include "rubric/rubric.h"
+#include "probes/probes.h"
+#include "worker/protocol.h"
+
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+namespace cg::grader {
+
+// One function evaluated at many inputs.
+struct Batch {
+    const Probe* probe = nullptr;
+    std::vector<float> inputs;  // probe->inputWidth() floats per input
+    std::vector<std::string> labels;  // optional, for messages
+    size_t count() const { return inputs.size() / static_cast<size_t>(probe->inputWidth()); }
+    void add(const ProbeInput& input) {
+        inputs.insert(inputs.end(), input.values.begin(), input.values.end());
+        labels.push_back(input.label);
+    }
+    // Without a label, for the many inputs of an estimate (labels may be fewer than inputs).
+    void add(const float* values) { inputs.insert(inputs.end(), values, values + probe->inputWidth()); }
+};
+
+struct WorkerRun {
+    ChildResult child;
+    Response response;
+    std::vector<std::vector<float>> outputs;  // per batch, outputWidth floats per input
+};
+
+// A test's time limit: CPU seconds of its worker, all its threads and children; the
+// rubric's, times --timeout-scale, times 3 in a sanitizer build.
+double timeLimit(const RubricTest& test, const GradeOptions& options);
+// The wall-clock backstop for a worker that waits instead of computing (a sleep, a
+// blocking read): kWallPerCpu times the CPU limit, plus kWallExtraSeconds.
+constexpr double kWallPerCpu = 4.0, kWallExtraSeconds = 5.0;
+double wallLimit(const RubricTest& test, const GradeOptions& options);
+
+// Runs the worker with a JSON request line followed by a binary payload; the request
+// gets the payload's size, and `payload` is consumed.
+WorkerRun runWorker(nlohmann::json request, std::string&& payload, const RubricTest& test,
+                    const GradeOptions& options);
+
+// Evaluates the batches with the module under test, in C++ ("cpp") or in its GLSL
+// ("glsl", through a headless GL context). Returns false, with the result's status and
+// summary filled in, when the run did not give every value; `run` holds what came back.
+bool evaluate(const std::vector<Batch>& batches, const std::string& language, const RubricTest& test,
+              const GradeOptions& options, WorkerRun& run, TestResult& result);
+
+// Why a run gave no usable answer; false when it is fine.
+bool explainBrokenRun(const WorkerRun& run, const RubricTest& test, const GradeOptions& options,
+                      const std::vector<Batch>* batches, TestResult& result);
+
+// A failed test whose CG_TODO is still there becomes "not implemented"; a passing one
+// gets a note to delete the line, unless `evenIfPassed` (property tests, which a
+// placeholder returning 0 passes trivially).
+void markNotImplemented(const Response& response, const RubricTest& test, TestResult& result,
+                        bool evenIfPassed = false);
+
+// Where the worker finds the shaders of the module under test.
+nlohmann::json shaderConfig(const GradeOptions& options);
+// What the submission printed, as valid UTF-8, cut to kMaxOutputBytes (text.h) with a
+// note of how much more it printed.
+std::string trimmedOutput(const ChildResult& child);
+
+}  // namespace cg::grader

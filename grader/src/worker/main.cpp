@@ -1,0 +1,304 @@
+// cg-grade-worker: runs ONE test of a course module and sends the raw results (function
+// values, or a rendered image) back to cg-grade on fd 3. It is the only program that
+// runs student code while grading, always in a child process of cg-grade, which
+// alone compares and scores. Not meant to be started by hand.
+//
+// stdin: the request (JSON). fd 3: the response (grader/src/worker/protocol.h).
+#include "cg/course.h"
+#include "cg/gl/context.h"
+#include "cg/gl/renderer.h"
+#include "cg/raster/pipeline.h"
+#include "cg/scene.h"
+#include "probes/probes.h"
+#include "worker/protocol.h"
+#include "worker/glsl.h"
+
+#include <csignal>
+#include <cstdint>
+#include <cstdio>
+#include <cstring>
+#include <fcntl.h>
+#include <set>
+#include <ucontext.h>
+#include <unistd.h>
+
+namespace {
+
+using cg::grader::kResultFd;
+
+// Where the worker is, for the signal handlers (read in a handler: plain atomics).
+volatile std::sig_atomic_t gBatch = -1;
+volatile std::sig_atomic_t gIndex = -1;
+const char* volatile gStage = "starting";
+
+// Async-signal-safe: formats with no allocation, writes with write(2).
+void writeNumber(char*& p, long value) {
+    char digits[24];
+    int n = 0;
+    const bool negative = value < 0;
+    unsigned long v = negative ? static_cast<unsigned long>(-value) : static_cast<unsigned long>(value);
+    do {
+        digits[n++] = static_cast<char>('0' + v % 10);
+        v /= 10;
+    } while (v);
+    if (negative) *p++ = '-';
+    while (n) *p++ = digits[--n];
+}
+
+// Whether a SIGSEGV is a stack overflow: the faulting address lies just below the stack
+// pointer of the thread that faulted (the guard page under its stack).
+bool isStackOverflow(int signal, const siginfo_t* info, const void* context) {
+    if (signal != SIGSEGV || !info || !context) return false;
+    const auto* uc = static_cast<const ucontext_t*>(context);
+#if defined(__x86_64__)
+    const auto sp = static_cast<uintptr_t>(uc->uc_mcontext.gregs[REG_RSP]);
+#elif defined(__aarch64__)
+    const auto sp = static_cast<uintptr_t>(uc->uc_mcontext.sp);
+#else
+    (void)uc;
+    return false;
+#endif
+    const auto fault = reinterpret_cast<uintptr_t>(info->si_addr);
+    constexpr uintptr_t kReach = 1 << 16;  // a large frame may skip past the guard page's start
+    return fault + kReach >= sp && fault <= sp + kReach;
+}
+
+void onFatalSignal(int signal, siginfo_t* info, void* context) {
+    char line[256];
+    char* p = line;
+    for (const char* s = cg::grader::kCrashMarker; *s; ++s) *p++ = *s;
+    for (const char* s = "signal="; *s; ++s) *p++ = *s;
+    writeNumber(p, signal);
+    for (const char* s = " batch="; *s; ++s) *p++ = *s;
+    writeNumber(p, gBatch);
+    for (const char* s = " index="; *s; ++s) *p++ = *s;
+    writeNumber(p, gIndex);
+    if (isStackOverflow(signal, info, context)) {
+        for (const char* s = " overflow=1"; *s; ++s) *p++ = *s;
+    }
+    for (const char* s = " stage="; *s; ++s) *p++ = *s;
+    for (const char* s = gStage; *s && p < line + sizeof line - 2; ++s) *p++ = (*s == ' ' ? '_' : *s);
+    *p++ = '\n';
+    ssize_t ignored = write(kResultFd, line, static_cast<size_t>(p - line));
+    (void)ignored;
+    if (signal == SIGTERM) _exit(124);  // stopped by cg-grade at the time limit
+    std::signal(signal, SIG_DFL);
+    std::raise(signal);
+}
+
+void installHandlers() {
+    // An alternate stack, so that a stack overflow can still be reported.
+    static char stack[1 << 16];
+    stack_t ss{};
+    ss.ss_sp = stack;
+    ss.ss_size = sizeof stack;
+    sigaltstack(&ss, nullptr);
+    struct sigaction action{};
+    action.sa_sigaction = onFatalSignal;
+    action.sa_flags = SA_ONSTACK | SA_RESETHAND | SA_SIGINFO;
+    sigemptyset(&action.sa_mask);
+    for (int s : {SIGSEGV, SIGBUS, SIGFPE, SIGILL, SIGABRT, SIGTERM, SIGXCPU, SIGXFSZ, SIGTRAP}) {
+        sigaction(s, &action, nullptr);
+    }
+}
+
+void respond(const nlohmann::json& header, const std::string& payload = "") {
+    const std::string bytes = cg::grader::encodeResponse(header, payload);
+    size_t done = 0;
+    while (done < bytes.size()) {
+        const ssize_t n = write(kResultFd, bytes.data() + done, bytes.size() - done);
+        if (n <= 0) break;
+        done += static_cast<size_t>(n);
+    }
+}
+
+nlohmann::json todoJson(const cg::CourseModule& module) {
+    nlohmann::json list = nlohmann::json::array();
+    for (const cg::TodoHit& hit : module.todos()) {
+        list.push_back({{"tag", hit.tag}, {"file", hit.file}, {"line", hit.line}, {"function", hit.function}});
+    }
+    return list;
+}
+
+cg::gl::ShaderLibrary shaderLibrary(const nlohmann::json& shaders) {
+    return cg::gl::ShaderLibrary(shaders.at("student_dirs").get<std::vector<std::string>>(),
+                                 shaders.at("stub_dir").get<std::string>(),
+                                 shaders.at("framework_dir").get<std::string>(),
+                                 shaders.at("student_names").get<std::set<std::string>>());
+}
+
+nlohmann::json glslTodoJson(const std::vector<cg::gl::GlslTodo>& todos) {
+    nlohmann::json list = nlohmann::json::array();
+    for (const cg::gl::GlslTodo& todo : todos) {
+        list.push_back({{"tag", todo.tag}, {"file", todo.file}, {"line", todo.line}});
+    }
+    return list;
+}
+
+// Every batch: a contract function at its inputs, in C++ or in the module's GLSL.
+int runNumeric(const nlohmann::json& request, const std::vector<float>& payload, const cg::CourseModule& module) {
+    const std::string language = request.value("language", "cpp");
+    struct Job {
+        const cg::grader::Probe* probe;
+        const float* inputs;
+        size_t count;
+    };
+    std::vector<Job> jobs;
+    size_t offset = 0;
+    for (const nlohmann::json& b : request.at("batches")) {
+        Job job{&cg::grader::findProbe(b.at("function").get<std::string>()), nullptr, b.at("count").get<size_t>()};
+        const size_t floats = job.count * static_cast<size_t>(job.probe->inputWidth());
+        if (offset + floats > payload.size()) throw std::runtime_error("the request is cut short");
+        job.inputs = payload.data() + offset;
+        offset += floats;
+        jobs.push_back(job);
+    }
+
+    std::string out;
+    nlohmann::json header = {{"status", "ok"}};
+    if (language == "glsl") {
+        gStage = "creating the GL context";
+        std::unique_ptr<cg::gl::OffscreenContext> context;
+        try {
+            context = cg::gl::OffscreenContext::create(cg::gl::parseBackend(request.value("backend", "auto")));
+        } catch (const cg::gl::NoHeadlessGL& e) {
+            respond({{"status", "skipped"}, {"message", std::string("no headless GL on this machine: ") + e.what()}});
+            return 0;
+        }
+        const cg::gl::ShaderLibrary library = shaderLibrary(request.at("shaders"));
+        std::vector<cg::gl::GlslTodo> todos;
+        for (size_t b = 0; b < jobs.size(); ++b) {
+            gBatch = static_cast<std::sig_atomic_t>(b);
+            gStage = "evaluating the GLSL";
+            std::vector<float> values;
+            try {
+                values = cg::grader::evaluateGlsl(*jobs[b].probe, jobs[b].inputs, jobs[b].count, library, todos);
+            } catch (const cg::gl::ShaderError& e) {
+                respond({{"status", "failed"}, {"summary", "the shaders do not compile or link"},
+                         {"message", e.what()}, {"glsl_todos", glslTodoJson(todos)}});
+                return 0;
+            }
+            out.append(reinterpret_cast<const char*>(values.data()), values.size() * sizeof(float));
+        }
+        header["glsl_todos"] = glslTodoJson(todos);
+        header["renderer"] = context->description();
+    } else {
+        gStage = "evaluating";
+        for (size_t b = 0; b < jobs.size(); ++b) {
+            const cg::grader::Probe& probe = *jobs[b].probe;
+            const size_t width = static_cast<size_t>(probe.inputWidth());
+            const size_t count = jobs[b].count;
+            std::vector<float> values(count * static_cast<size_t>(probe.outputWidth), 0.0f);
+            gBatch = static_cast<std::sig_atomic_t>(b);
+            for (size_t i = 0; i < count; ++i) {
+                gIndex = static_cast<std::sig_atomic_t>(i);
+                probe.evaluate(module.api(), jobs[b].inputs + i * width, values.data() + i * probe.outputWidth);
+            }
+            out.append(reinterpret_cast<const char*>(values.data()), values.size() * sizeof(float));
+        }
+    }
+    gBatch = -1;
+    gIndex = -1;
+    gStage = "reporting";
+    header["todos"] = todoJson(module);
+    respond(header, out);
+    return 0;
+}
+
+// A rendered image back to the parent, with what the run reached of the student's TODOs.
+int respondImage(const cg::Image& image, const std::string& renderer, const cg::CourseModule& module,
+                 const nlohmann::json& glslTodos) {
+    gStage = "reporting";
+    std::string payload(image.pixels.size() * sizeof(glm::vec3), '\0');
+    std::memcpy(payload.data(), image.pixels.data(), payload.size());
+    respond({{"status", "ok"},
+             {"width", image.width},
+             {"height", image.height},
+             {"renderer", renderer},
+             {"todos", todoJson(module)},
+             {"glsl_todos", glslTodos}},
+            payload);
+    return 0;
+}
+
+int runImage(const nlohmann::json& request, const cg::CourseModule& module) {
+    if (request.value("path", "gl") == "software") {
+        gStage = "loading the scene";
+        const cg::Scene scene = cg::loadScene(request.at("scene").get<std::string>());
+        gStage = "rendering (software)";
+        cg::raster::SoftwareRenderer renderer(module);
+        return respondImage(renderer.render(scene), "software rasterizer", module, nlohmann::json::array());
+    }
+    gStage = "creating the GL context";
+    std::unique_ptr<cg::gl::OffscreenContext> context;
+    try {
+        context = cg::gl::OffscreenContext::create(cg::gl::parseBackend(request.value("backend", "auto")));
+    } catch (const cg::gl::NoHeadlessGL& e) {
+        respond({{"status", "skipped"}, {"message", std::string("no headless GL on this machine: ") + e.what()}});
+        return 0;
+    }
+    gStage = "loading the scene";
+    const cg::Scene scene = cg::loadScene(request.at("scene").get<std::string>());
+    cg::gl::SceneRenderer renderer(shaderLibrary(request.at("shaders")));
+    gStage = "rendering";
+    cg::Image image;
+    try {
+        image = renderer.render(scene);
+    } catch (const cg::gl::ShaderError& e) {
+        respond({{"status", "failed"}, {"summary", "the shaders do not compile or link"}, {"message", e.what()},
+                 {"todos", todoJson(module)}});
+        return 0;
+    }
+    return respondImage(image, context->description(), module, glslTodoJson(renderer.todos()));
+}
+
+}  // namespace
+
+int main() {
+    installHandlers();
+    // The request: a JSON line, then binary inputs of the size it announces, read
+    // straight into their buffer.
+    std::string text;
+    {
+        char c;
+        while (read(0, &c, 1) == 1 && c != '\n') text += c;
+    }
+    try {
+        const nlohmann::json request = nlohmann::json::parse(text);
+        const size_t bytes = request.value("payload_bytes", static_cast<size_t>(0));
+        std::vector<float> payload(bytes / sizeof(float));
+        char* into = reinterpret_cast<char*>(payload.data());
+        for (size_t done = 0; done < payload.size() * sizeof(float);) {
+            const ssize_t n = read(0, into + done, payload.size() * sizeof(float) - done);
+            if (n <= 0) throw std::runtime_error("the request is cut short");
+            done += static_cast<size_t>(n);
+        }
+        // Student code gets no stdin.
+        const int devnull = open("/dev/null", O_RDONLY);
+        if (devnull >= 0) dup2(devnull, 0);
+        gStage = "loading the course module";
+        const cg::CourseModule module = cg::CourseModule::load(request.at("module").get<std::string>());
+        const std::string kind = request.at("kind").get<std::string>();
+        if (kind == "numeric") return runNumeric(request, payload, module);
+        if (kind == "image") return runImage(request, module);
+        respond({{"status", "error"}, {"message", "unknown request kind " + kind}});
+        return 2;
+    } catch (const std::exception& e) {
+        // The worker's own errors (a scene that does not load, a module that does not
+        // open), and exceptions thrown by student code.
+        respond({{"status", "error"},
+                 {"stage", gStage},
+                 {"batch", static_cast<long>(gBatch)},
+                 {"index", static_cast<long>(gIndex)},
+                 {"message", e.what()}});
+        return 2;
+    } catch (...) {
+        // `throw 42;` and the like: not a std::exception, but no crash either.
+        respond({{"status", "error"},
+                 {"stage", gStage},
+                 {"batch", static_cast<long>(gBatch)},
+                 {"index", static_cast<long>(gIndex)},
+                 {"message", "an exception that is not a std::exception (throw of a plain value?)"}});
+        return 2;
+    }
+}

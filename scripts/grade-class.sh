@@ -58,14 +58,24 @@ id_of() {
 }
 
 # 1. Build: the framework and the grader once (the submissions are built in step 2,
-# each in its cage).
+# each in its cage). CG_CLASS_BUILD (default build/class) is its folder; with
+# CG_CLASS_PREBUILT=1 it is a build of this tree that already has the three programs (the
+# test suite's own build: its class test), used as it is.
 build_start="$(now)"
+if [[ "${CG_CLASS_PREBUILT:-}" == 1 ]]; then
+  echo "grade-class: ${#students[@]} submissions from $submissions; the programs of $build"
+  for p in cg-grade cg-grade-worker cg-build-submission; do
+    [[ -x "$build/bin/$p" ]] || { echo "grade-class: CG_CLASS_PREBUILT=1 but $build/bin/$p is not built" >&2; exit 1; }
+  done
+  : >"$out/build.log"
+else
 echo "grade-class: ${#students[@]} submissions from $submissions; building in $build"
 cmake -S "$repo" -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=Release \
   -DBUILD_TESTING=OFF -DCG_BUILD_BENCH=OFF -DCG_BUILD_VIEWER=OFF >"$out/build.log" 2>&1 ||
   { tail -30 "$out/build.log" >&2; echo "grade-class: configure failed; see $out/build.log" >&2; exit 1; }
 cmake --build "$build" --target cg-grade cg-grade-worker cg-build-submission >>"$out/build.log" 2>&1 ||
   { tail -30 "$out/build.log" >&2; echo "grade-class: the grader does not build; see $out/build.log" >&2; exit 1; }
+fi
 grader_seconds="$(python3 -c "print(round($(now) - $build_start, 1))")"
 staff="$out/.staff"
 mkdir -p "$staff"

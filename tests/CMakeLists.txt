@@ -4,11 +4,31 @@ include(Catch)
 add_library(cg_catch_main OBJECT catch_main.cpp)
 target_link_libraries(cg_catch_main PUBLIC Catch2::Catch2)
 
+# The test cases of <name> that match the Catch2 test spec <spec> ("" for all) as CTest
+# tests, with the CTest label <label> ("" for none). The spec only chooses which cases are
+# listed: each CTest test still runs its own case by name.
+# -w NoTests: a CTest test whose filter matches no test case fails instead of passing
+# (a ';' in a test case's name splits it, as a CMake list, into names that match none).
+function(_cg_discover_catch_tests name timeout spec label)
+  set(_properties TIMEOUT ${timeout})
+  if(label)
+    list(APPEND _properties LABELS ${label})
+  endif()
+  catch_discover_tests(${name}
+    TEST_SPEC ${spec}
+    WORKING_DIRECTORY "${CMAKE_BINARY_DIR}"
+    EXTRA_ARGS -w NoTests
+    PROPERTIES ${_properties})
+endfunction()
+
 # Each test file is one executable; each of its TEST_CASEs is its own CTest test.
 # The tests find the build's programs and modules through CG_TEST_* definitions.
-# Optional: TIMEOUT <seconds> for each of its test cases (default 300).
+# Optional: TIMEOUT <seconds> for each of its test cases (default 300); SLOW: its test
+# cases tagged [slow] get the CTest label slow, which the quick suite (.ci/run, the ci and
+# dev test presets) leaves out and `ctest --preset slow` runs. Only files that have such
+# cases say SLOW: discovering an empty [slow] set warns at every build.
 function(cg_add_catch_test name)
-  cmake_parse_arguments(ARG "" "TIMEOUT" "" ${ARGN})
+  cmake_parse_arguments(ARG "SLOW" "TIMEOUT" "" ${ARGN})
   if(NOT ARG_TIMEOUT)
     set(ARG_TIMEOUT 300)
   endif()
@@ -19,13 +39,23 @@ function(cg_add_catch_test name)
     CG_TEST_BINARY_DIR="${CMAKE_BINARY_DIR}"
     CG_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
   cg_warnings(${name})
-  # -w NoTests: a CTest test whose filter matches no test case fails instead of passing
-  # (a ';' in a test case's name splits it, as a CMake list, into names that match none).
-  catch_discover_tests(${name}
-    WORKING_DIRECTORY "${CMAKE_BINARY_DIR}"
-    EXTRA_ARGS -w NoTests
-    PROPERTIES TIMEOUT ${ARG_TIMEOUT})
+  if(ARG_SLOW)
+    _cg_discover_catch_tests(${name} ${ARG_TIMEOUT} "~[slow]" "")
+    _cg_discover_catch_tests(${name} ${ARG_TIMEOUT} "[slow]" slow)
+  else()
+    _cg_discover_catch_tests(${name} ${ARG_TIMEOUT} "" "")
+  endif()
 endfunction()
+
+# The GLSL stage harness and the worker's GLSL side, which some tests link beside
+# cg_grader (the worker compiles them into its own program): compiled once for them all,
+# and only where a test uses them.
+add_library(cg_test_glsl_stage OBJECT EXCLUDE_FROM_ALL "${CMAKE_SOURCE_DIR}/grader/src/worker/glsl_stage.cpp")
+add_library(cg_test_worker_glsl OBJECT EXCLUDE_FROM_ALL "${CMAKE_SOURCE_DIR}/grader/src/worker/glsl.cpp")
+foreach(_object cg_test_glsl_stage cg_test_worker_glsl)
+  target_link_libraries(${_object} PRIVATE cg_grader)
+  cg_warnings(${_object})
+endforeach()
 
 cg_add_catch_test(test_image)
 cg_add_catch_test(test_image_compare)
@@ -46,7 +76,9 @@ cg_add_course_module(cg_course_alt_correct "${CMAKE_SOURCE_DIR}/solutions"
 cg_add_edited_course_modules("${CMAKE_CURRENT_SOURCE_DIR}/mutants/mutants.json" mutants mutant CG_MUTANT_TARGETS)
 
 cg_add_catch_test(test_mutants)
-cg_add_catch_test(test_variations)
+# Its llvmpipe-variations case (40 s on 2 cores, about llvmpipe more than this code) is
+# [slow]; its EGL case is quick.
+cg_add_catch_test(test_variations SLOW)
 add_dependencies(test_variations cg-grade cg_course_solution ${CG_MUTANT_TARGETS})
 cg_add_catch_test(test_pipeline)
 add_dependencies(test_pipeline cg_course_solution cg_course_stubs)
@@ -56,7 +88,7 @@ cg_add_catch_test(test_json_scene)
 cg_add_catch_test(test_shader)
 cg_add_catch_test(test_glsl_errors)
 target_link_libraries(test_glsl_errors PRIVATE cg_grader)
-target_sources(test_glsl_errors PRIVATE "${CMAKE_SOURCE_DIR}/grader/src/worker/glsl_stage.cpp")
+target_sources(test_glsl_errors PRIVATE $<TARGET_OBJECTS:cg_test_glsl_stage>)
 cg_add_catch_test(test_gl)
 cg_add_catch_test(test_course)
 add_dependencies(test_course cg_course_stubs)
@@ -64,11 +96,10 @@ cg_add_catch_test(test_child)
 target_link_libraries(test_child PRIVATE cg_grader)
 cg_add_catch_test(test_probes)
 target_link_libraries(test_probes PRIVATE cg_grader)
-target_sources(test_probes PRIVATE "${CMAKE_SOURCE_DIR}/grader/src/worker/glsl.cpp"
-                                   "${CMAKE_SOURCE_DIR}/grader/src/worker/glsl_stage.cpp")
+target_sources(test_probes PRIVATE $<TARGET_OBJECTS:cg_test_worker_glsl> $<TARGET_OBJECTS:cg_test_glsl_stage>)
 cg_add_catch_test(test_glsl_stage)
 target_link_libraries(test_glsl_stage PRIVATE cg_grader)
-target_sources(test_glsl_stage PRIVATE "${CMAKE_SOURCE_DIR}/grader/src/worker/glsl_stage.cpp")
+target_sources(test_glsl_stage PRIVATE $<TARGET_OBJECTS:cg_test_glsl_stage>)
 add_dependencies(test_glsl_stage cg_course_solution)
 cg_add_catch_test(test_numeric)
 target_link_libraries(test_numeric PRIVATE cg_grader)
@@ -85,6 +116,7 @@ target_link_libraries(test_image_explain PRIVATE cg_grader)
 
 # Issue-5 areas, each in its own file (tests/cmake/*.cmake): bad inputs and fuzzing,
 # reports, the staff workflow, hostile submissions, the viewer.
-foreach(_area bad_inputs reports staff hostile viewer free_points packaging cage first_run handouts)
+foreach(_area bad_inputs reports staff hostile viewer free_points packaging cage first_run handouts
+              default_generator)
   include("${CMAKE_CURRENT_SOURCE_DIR}/cmake/${_area}.cmake" OPTIONAL)
 endforeach()

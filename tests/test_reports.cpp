@@ -263,7 +263,7 @@ TEST_CASE("results.json uses only fields of Gradescope's specification, with val
 }
 
 TEST_CASE("20 gradings of the same submission give identical scores, statuses and image metrics",
-          "[reports][determinism]") {
+          "[reports][determinism][slow]") {
     // Numeric tests at seeded inputs, property tests, image tests on both paths, a failing
     // submission (so that the failures' worst inputs must repeat too), 2 at a time.
     const std::string only = "A1T1,A2T2,A2T11,A3.materials,A3.shading_modes";

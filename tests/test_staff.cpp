@@ -1,7 +1,8 @@
 // The course staff's workflow: bless, the student release, the Gradescope bundle in
 // Gradescope's directory layout, the GitHub Classroom workflow, and grading a class.
-// The release, bundle and class tests build the project again from scratch (as a clean
-// clone, Gradescope's image and a class batch would), so they are the slow ones.
+// The release and bundle tests build the project again from scratch (as a clean clone
+// and Gradescope's image would); they and the class test (a batch of cage builds) are
+// the slow ones, tagged [slow] (tests/cmake/staff.cmake).
 #include "grade_support.h"
 #include "test_support.h"
 
@@ -333,8 +334,10 @@ TEST_CASE("grade-class.sh grades one job per submission, and one that does not c
     copySolutionFiles(subs + "/carol");
     std::ofstream(subs + "/carol/a1_vectors/vectors.cpp", std::ios::app) << "\nnot C++\n";
     const std::string out = freshDir("staff-class/out");
+    // This build's own programs (CG_CLASS_PREBUILT): the script's jobs are the point here,
+    // and building the grader again is what the release and Gradescope tests prove.
     const cg::test::CommandResult r =
-        cg::test::run("CG_CLASS_BUILD=" + cg::test::tempDir("staff-class/build") + " " +
+        cg::test::run("CG_CLASS_BUILD=" + cg::test::shellQuote(CG_TEST_BINARY_DIR) + " CG_CLASS_PREBUILT=1 " +
                       source("scripts/grade-class.sh") + " " + subs + " " + out + " -j 2 --only A1,A2T1");
     INFO(r.output);
     REQUIRE(r.exitCode == 0);

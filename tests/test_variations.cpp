@@ -30,7 +30,7 @@ double ratio(const nlohmann::json& test) {
 
 }  // namespace
 
-TEST_CASE("image tolerances hold across llvmpipe's code paths and fail every seeded shading bug", "[variations]") {
+TEST_CASE("image tolerances hold across llvmpipe's code paths and fail every seeded shading bug", "[variations][slow]") {
     std::string why;
     if (!cg::test::headlessGl(&why)) {
         WARN("skipped: " << why);

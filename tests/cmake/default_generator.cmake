@@ -5,17 +5,24 @@
 # and fails there.
 #
 # Quick, in every run: a fresh configure, then the steps that write into folders of their
-# own: the glad loader, and one fuzzer object where the fuzzers are on. A custom command
-# added elsewhere belongs in the TARGETS or RULES of this test.
+# own: the glad loader, the generated GLSL dispatch, and one fuzzer object where the
+# fuzzers are on. A custom command added elsewhere belongs in the TARGETS or RULES of
+# this test.
 # Slow (label slow, `ctest --preset slow`): the whole tree built that way.
 set(_cg_dg_script "${CMAKE_CURRENT_LIST_DIR}/default_generator_check.cmake")
 set(_cg_dg_targets cg_glad)
+# The GLSL model dispatch, generated at build time from the list of reflection models
+# (framework/CMakeLists.txt), where the tree has it.
+if(TARGET cg_brdf_dispatch_glsl)
+  list(APPEND _cg_dg_targets cg_brdf_dispatch_glsl)
+endif()
 # One fuzzer object is enough: they share one folder, made at configure time
 # (bad_inputs.cmake). The fresh build has the fuzzers on (the default) whatever this
 # build has; without a clang++ that links them the check says so and skips it.
 set(_cg_dg_rules "tests/CMakeFiles/cg_fuzzers.dir/build.make:fuzz/obj/error.o")
-string(REPLACE ";" "\\;" _cg_dg_targets_arg "${_cg_dg_targets}")
-string(REPLACE ";" "\\;" _cg_dg_rules_arg "${_cg_dg_rules}")
+# Commas between items: a ';' would split the argument on its way through CTest.
+string(REPLACE ";" "," _cg_dg_targets_arg "${_cg_dg_targets}")
+string(REPLACE ";" "," _cg_dg_rules_arg "${_cg_dg_rules}")
 
 add_test(NAME "default generator: a fresh Unix Makefiles configure builds the steps that write into folders"
   COMMAND "${CMAKE_COMMAND}" -DSOURCE=${CMAKE_SOURCE_DIR}

@@ -2,8 +2,8 @@
 # default generator (Unix Makefiles on Linux), testing on. Run by CTest in script mode
 # (tests/cmake/default_generator.cmake):
 #
-#   cmake -DSOURCE=<tree> -DBUILD=<folder> -DMODE=quick|full [-DTARGETS=a;b]
-#         [-DRULES=makefile:output;...] [-DJOBS=n] -P default_generator_check.cmake
+#   cmake -DSOURCE=<tree> -DBUILD=<folder> -DMODE=quick|full [-DTARGETS=a,b]
+#         [-DRULES=makefile:output,...] [-DJOBS=n] -P default_generator_check.cmake
 #
 # It configures a fresh BUILD folder with no -G and no CMAKE_GENERATOR in the
 # environment, then
@@ -21,6 +21,8 @@ endforeach()
 if(NOT DEFINED JOBS)
   set(JOBS 2)
 endif()
+string(REPLACE "," ";" TARGETS "${TARGETS}")
+string(REPLACE "," ";" RULES "${RULES}")
 
 function(_run what)
   execute_process(COMMAND ${ARGN} RESULT_VARIABLE _rc OUTPUT_VARIABLE _out ERROR_VARIABLE _out)

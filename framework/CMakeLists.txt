@@ -70,4 +70,36 @@ if(CG_WITH_OSMESA)
 endif()
 cg_warnings(cg)
 
+# GLSL's evaluateBrdf, shaders/cg/brdf_dispatch.glsl, is made from the list of reflection
+# models (include/cg/reflection_models.h), as the C++ one is. The programs and the
+# grader's sandbox read the checked-in copy (the shader search knows only the source
+# tree), so the build writes the list's version into its own folder, the test below fails
+# while the two differ, and the target update_brdf_dispatch copies it over.
+add_executable(cg-brdf-dispatch-glsl src/brdf_dispatch_glsl.cpp)
+target_include_directories(cg-brdf-dispatch-glsl PRIVATE
+  "${CMAKE_CURRENT_SOURCE_DIR}/include"
+  "${CMAKE_SOURCE_DIR}/assignments/include")
+target_link_libraries(cg-brdf-dispatch-glsl PRIVATE glm::glm)
+cg_warnings(cg-brdf-dispatch-glsl)
+set(_cg_dispatch_checked_in "${CMAKE_CURRENT_SOURCE_DIR}/shaders/cg/brdf_dispatch.glsl")
+set(_cg_dispatch_generated "${CMAKE_CURRENT_BINARY_DIR}/shaders/cg/brdf_dispatch.glsl")
+# The folder is made here, not left to the generator: Unix Makefiles, unlike Ninja, does
+# not create an output's folder.
+add_custom_command(OUTPUT "${_cg_dispatch_generated}"
+  COMMAND "${CMAKE_COMMAND}" -E make_directory "${CMAKE_CURRENT_BINARY_DIR}/shaders/cg"
+  COMMAND cg-brdf-dispatch-glsl "${_cg_dispatch_generated}"
+  DEPENDS cg-brdf-dispatch-glsl
+  COMMENT "cg: cg/brdf_dispatch.glsl from the list of reflection models"
+  VERBATIM)
+add_custom_target(cg_brdf_dispatch_glsl ALL DEPENDS "${_cg_dispatch_generated}")
+add_custom_target(update_brdf_dispatch
+  COMMAND "${CMAKE_COMMAND}" -E copy_if_different "${_cg_dispatch_generated}" "${_cg_dispatch_checked_in}"
+  DEPENDS "${_cg_dispatch_generated}"
+  COMMENT "cg: framework/shaders/cg/brdf_dispatch.glsl rewritten from the list of reflection models"
+  VERBATIM)
+if(BUILD_TESTING)
+  add_test(NAME "brdf_dispatch.glsl is what the list of reflection models makes"
+    COMMAND cg-brdf-dispatch-glsl --check "${_cg_dispatch_checked_in}")
+endif()
+
 add_subdirectory(apps)

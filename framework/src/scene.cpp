@@ -3,6 +3,7 @@
 #include "cg/error.h"
 #include "cg/json_util.h"
 #include "cg/material_presets.h"
+#include "cg/reflection_models.h"
 
 #include <cstdio>
 #include <filesystem>
@@ -13,20 +14,6 @@ namespace cg {
 
 namespace {
 
-struct ModelName {
-    ReflectionModel model;
-    const char* name;
-};
-constexpr ModelName kModels[] = {
-    {ReflectionModel::Lambert, "lambert"},
-    {ReflectionModel::Phong, "phong"},
-    {ReflectionModel::PhongNormalized, "phong-normalized"},
-    {ReflectionModel::BlinnPhong, "blinn-phong"},
-    {ReflectionModel::BlinnPhongNormalized, "blinn-phong-normalized"},
-    {ReflectionModel::CookTorrance, "cook-torrance"},
-    {ReflectionModel::Ward, "ward"},
-    {ReflectionModel::Mirror, "mirror"},
-};
 struct ModeName {
     ShadingMode mode;
     const char* name;
@@ -76,7 +63,7 @@ SceneMaterial readMaterial(const json::Node& node, const std::string& name) {
     const json::Node model = node.get("model");
     if (!parseReflectionModel(model.string(), material.model)) {
         model.error("unknown reflection model \"" + model.string() + "\"; expected one of: " +
-                    allNames(kModels));
+                    allNames(kReflectionModels));
     }
     Material& p = material.params;
     p.ka = node.colour("ka", p.ka, 0.0, 1.0);
@@ -235,7 +222,7 @@ glm::mat4 readTransform(const json::Node& object) {
 }  // namespace
 
 const char* toString(ReflectionModel model) {
-    for (const auto& entry : kModels) {
+    for (const ReflectionModelInfo& entry : kReflectionModels) {
         if (entry.model == model) return entry.name;
     }
     return "?";
@@ -249,7 +236,7 @@ const char* toString(ShadingMode mode) {
 }
 
 bool parseReflectionModel(const std::string& text, ReflectionModel& out) {
-    for (const auto& entry : kModels) {
+    for (const ReflectionModelInfo& entry : kReflectionModels) {
         if (text == entry.name) {
             out = entry.model;
             return true;

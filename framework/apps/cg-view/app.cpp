@@ -1,6 +1,7 @@
 #include "app.h"
 
 #include "cg/error.h"
+#include "cg/reflection_models.h"
 
 #include <GLFW/glfw3.h>
 #include <algorithm>
@@ -21,17 +22,12 @@ volatile std::sig_atomic_t stopRequested = 0;
 constexpr float kRadiansPerPixel = 0.01f;
 constexpr int kPanelWidth = 390;  // pixels, at the right; the views share the rest
 
-const ReflectionModel kModels[] = {
-    ReflectionModel::Lambert,      ReflectionModel::Phong,        ReflectionModel::PhongNormalized,
-    ReflectionModel::BlinnPhong,   ReflectionModel::BlinnPhongNormalized, ReflectionModel::CookTorrance,
-    ReflectionModel::Ward,         ReflectionModel::Mirror,
-};
-
+// M steps through the models in the order of their list (cg/reflection_models.h).
 ReflectionModel nextModel(ReflectionModel model, int step) {
-    const int count = static_cast<int>(std::size(kModels));
+    const int count = static_cast<int>(kReflectionModelCount);
     int i = 0;
-    while (i < count && kModels[i] != model) ++i;
-    return kModels[((i + step) % count + count) % count];
+    while (i < count && kReflectionModels[i].model != model) ++i;
+    return kReflectionModels[((i + step) % count + count) % count].model;
 }
 
 Compare parseCompare(const std::string& text) {

@@ -3,22 +3,19 @@
 #include "app.h"
 #include "lobe_plot.h"
 
+#include "cg/reflection_models.h"
+
 #include <imgui.h>
 
 namespace cg::view {
 
 namespace {
 
-const ReflectionModel kPanelModels[] = {
-    ReflectionModel::Lambert,    ReflectionModel::Phong,        ReflectionModel::PhongNormalized,
-    ReflectionModel::BlinnPhong, ReflectionModel::BlinnPhongNormalized, ReflectionModel::CookTorrance,
-    ReflectionModel::Ward,       ReflectionModel::Mirror,
-};
-
 bool modelCombo(const char* label, ReflectionModel& model) {
     bool changed = false;
     if (ImGui::BeginCombo(label, toString(model))) {
-        for (ReflectionModel m : kPanelModels) {
+        for (const ReflectionModelInfo& entry : kReflectionModels) {
+            const ReflectionModel m = entry.model;
             if (ImGui::Selectable(toString(m), m == model)) {
                 model = m;
                 changed = true;

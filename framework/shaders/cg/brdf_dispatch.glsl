@@ -1,9 +1,13 @@
+// Written by the build from framework/include/cg/reflection_models.h, the list of
+// reflection models (framework/src/brdf_dispatch_glsl.cpp): edit the list, not this
+// file, and build the target update_brdf_dispatch to rewrite it.
+//
 // evaluateBrdf(): f_r of the model the material names, calling your brdf.glsl. The lobe
 // models reflect with a Lambertian diffuse part too (kd/pi + the lobe), as the lecture's
-// Phong model does; Cook-Torrance and Ward carry their own. The framework #defines
-// CG_MODEL per material, so only that model is compiled in; the uber-shader (CG_DYNAMIC,
-// for comparison) carries all of them and switches on uReflectionModel. framework/course/dispatch.cpp
-// is the same in C++.
+// Phong model does; the others carry their own. The framework #defines CG_MODEL per
+// material, so only that model is compiled in; the uber-shader (CG_DYNAMIC, for
+// comparison) carries all of them and switches on uReflectionModel.
+// framework/course/dispatch.cpp is the same in C++.
 #include "brdf.glsl"
 
 #define CG_MODEL_LAMBERT 0

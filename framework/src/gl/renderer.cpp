@@ -1,4 +1,5 @@
 #include "cg/gl/renderer.h"
+#include "cg/reflection_models.h"
 
 #include <algorithm>
 #include <glad/gl.h>
@@ -122,19 +123,7 @@ void programFiles(const SceneMaterial& material, ShadingMode mode, std::string& 
 }
 
 // The model's number in cg/brdf_dispatch.glsl.
-int modelNumber(ReflectionModel model) {
-    switch (model) {
-        case ReflectionModel::Lambert: return 0;
-        case ReflectionModel::Phong: return 1;
-        case ReflectionModel::PhongNormalized: return 2;
-        case ReflectionModel::BlinnPhong: return 3;
-        case ReflectionModel::BlinnPhongNormalized: return 4;
-        case ReflectionModel::CookTorrance: return 5;
-        case ReflectionModel::Ward: return 6;
-        case ReflectionModel::Mirror: break;
-    }
-    return 0;
-}
+int modelNumber(ReflectionModel model) { return glslModelNumber(model); }
 
 }  // namespace
 

@@ -1,6 +1,7 @@
 #include "kinds/image_explain.h"
 
 #include "cg/error.h"
+#include "cg/reflection_models.h"
 #include "cg/scene.h"
 #include "probes/probes.h"
 
@@ -544,16 +545,9 @@ std::set<std::string> sceneFunctions(const std::string& scenePath) {
         return functions;
     }
     for (const SceneMaterial& m : scene.materials) {
-        switch (m.model) {
-            case ReflectionModel::Lambert: functions.insert("lambert"); break;
-            case ReflectionModel::Phong: functions.insert({"lambert", "phong"}); break;
-            case ReflectionModel::PhongNormalized: functions.insert({"lambert", "phongNormalized"}); break;
-            case ReflectionModel::BlinnPhong: functions.insert({"lambert", "blinnPhong"}); break;
-            case ReflectionModel::BlinnPhongNormalized: functions.insert({"lambert", "blinnPhongNormalized"}); break;
-            case ReflectionModel::CookTorrance: functions.insert("cookTorrance"); break;
-            case ReflectionModel::Ward: functions.insert("ward"); break;
-            case ReflectionModel::Mirror: functions.insert({"lambert", "reflection"}); break;
-        }
+        const ReflectionModelInfo& model = reflectionModelInfo(m.model);
+        functions.insert(model.function);
+        if (addsLambert(model.form)) functions.insert("lambert");
     }
     functions.insert("illuminate");
     for (const SceneObject& o : scene.objects) {

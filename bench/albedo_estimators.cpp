@@ -491,7 +491,7 @@ int main(int argc, char** argv) {
 
     for (const cg::TodoHit& todo : module.todos()) {
         std::printf("\nnote: %s:%d: CG_TODO(%s) was reached: %s is not implemented, its numbers mean nothing\n",
-                    todo.file, todo.line, todo.tag, todo.function);
+                    todo.file.c_str(), todo.line, todo.tag.c_str(), todo.function.c_str());
     }
     std::printf("\n(%.1f s in all)\n", cg::bench::secondsSince(startAll));
     return 0;

@@ -210,7 +210,7 @@ int main(int argc, char** argv) {
         const cg::RuntimeConfig config = cg::RuntimeConfig::load();
         const std::string name = !impl.empty() ? impl : config.hasModule("solution") ? "solution" : "submission";
         gl.renderer =
-            std::make_unique<cg::gl::SceneRenderer>(cg::gl::ShaderLibrary::forModule(config, config.module(name)));
+            std::make_unique<cg::gl::SceneRenderer>(cg::gl::ShaderLibrary(cg::gl::shaderSearch(config, config.module(name))));
     } catch (const cg::gl::NoHeadlessGL& e) {
         gl.unavailable = e.what();
     } catch (const cg::Error& e) {
@@ -297,9 +297,10 @@ int main(int argc, char** argv) {
                         row.gl.image = gl.renderer->render(scene);
                         record(glRender, start);
                         if (!target) target = std::make_unique<cg::gl::Framebuffer>(size, size);
+                        const cg::Frame square = cg::makeFrame(scene, size, size);
                         start = Clock::now();
                         target->bind();
-                        gl.renderer->draw(scene, 1.0f);
+                        gl.renderer->draw(square);
                         glFinish();
                         record(glDraw, start);
                     } catch (const cg::Error& e) {  // a shader that does not compile, a framebuffer too large
@@ -404,7 +405,7 @@ int main(int argc, char** argv) {
 
     for (const cg::TodoHit& todo : module.todos()) {
         std::printf("\nnote: %s:%d: CG_TODO(%s) was reached: %s is not implemented, its numbers mean nothing\n",
-                    todo.file, todo.line, todo.tag, todo.function);
+                    todo.file.c_str(), todo.line, todo.tag.c_str(), todo.function.c_str());
     }
     std::printf("\n(%.1f s in all)\n", cg::bench::secondsSince(startAll));
     gl.renderer.reset();  // the GL objects go before the context that owns them

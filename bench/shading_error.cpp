@@ -120,11 +120,10 @@ Reference makeReference(const cg::CourseApi& api, const cg::Scene& scene) {
     const glm::dmat4 inverse = glm::inverse(glm::dmat4(
         scene.camera.projection(static_cast<float>(w) / static_cast<float>(h)) * scene.camera.view()));
     const glm::dvec3 eye(scene.camera.eye);
-    const cg::raster::SceneLights lights = cg::raster::sceneLights(scene);
+    const cg::Frame frame = cg::makeFrame(scene, w, h);
     cg::SceneObject sphere;  // the exact unit sphere: identity transform, the scene's first material
     sphere.material = 0;
-    const cg::ShadingUniforms full =
-        cg::raster::shadingUniforms(scene, sphere, lights, static_cast<float>(w) / static_cast<float>(h));
+    const cg::ShadingUniforms full = cg::raster::shadingUniforms(frame, cg::frameObject(scene, sphere));
     cg::ShadingUniforms specular = full;
     specular.material.kd = glm::vec3(0.0f);
     specular.material.ka = glm::vec3(0.0f);
@@ -226,9 +225,10 @@ double glFrame(Gl& gl, const cg::Scene& scene) {
         if (!gl.target || gl.target->width() != scene.width) {
             gl.target = std::make_unique<cg::gl::Framebuffer>(scene.width, scene.height);
         }
+        const cg::Frame frame = cg::makeFrame(scene);
         const auto start = std::chrono::steady_clock::now();
         gl.target->bind();
-        gl.renderer->draw(scene, static_cast<float>(scene.width) / static_cast<float>(scene.height));
+        gl.renderer->draw(frame);
         glFinish();
         return 1e3 * cg::bench::secondsSince(start);
     } catch (const cg::Error& e) {  // a shader that does not compile
@@ -291,7 +291,7 @@ int main(int argc, char** argv) {
             const std::string name =
                 !impl.empty() ? impl : config.hasModule("solution") ? "solution" : "submission";
             gl.renderer = std::make_unique<cg::gl::SceneRenderer>(
-                cg::gl::ShaderLibrary::forModule(config, config.module(name)));
+                cg::gl::ShaderLibrary(cg::gl::shaderSearch(config, config.module(name))));
         } catch (const cg::gl::NoHeadlessGL& e) {
             gl.unavailable = e.what();
         } catch (const cg::Error& e) {
@@ -460,7 +460,7 @@ int main(int argc, char** argv) {
 
     for (const cg::TodoHit& todo : module.todos()) {
         std::printf("\nnote: %s:%d: CG_TODO(%s) was reached: %s is not implemented, its numbers mean nothing\n",
-                    todo.file, todo.line, todo.tag, todo.function);
+                    todo.file.c_str(), todo.line, todo.tag.c_str(), todo.function.c_str());
     }
     std::printf("\n(%.1f s in all)\n", cg::bench::secondsSince(startAll));
     // The GL objects go before the context that owns them.

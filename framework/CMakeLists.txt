@@ -45,6 +45,8 @@ add_library(cg STATIC
   src/json_util.cpp
   src/scene.cpp
   src/course.cpp
+  src/frame.cpp
+  src/render.cpp
   src/environment.cpp
   src/lobe.cpp
   src/parallel.cpp

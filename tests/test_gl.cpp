@@ -23,7 +23,7 @@ bool needGl() {
 
 cg::gl::ShaderLibrary solutionShaders() {
     const cg::RuntimeConfig config = cg::RuntimeConfig::loadFile(std::string(CG_TEST_BINARY_DIR) + "/cg-config.json");
-    return cg::gl::ShaderLibrary::forModule(config, config.module("solution"));
+    return cg::gl::ShaderLibrary(cg::gl::shaderSearch(config, config.module("solution")));
 }
 
 cg::Image renderSphere(cg::gl::Backend backend) {

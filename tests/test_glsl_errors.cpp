@@ -100,8 +100,8 @@ Broken breakFile(const std::string& file, const std::string& kind) {
 }
 
 cg::gl::ShaderLibrary libraryOf(const Broken& b) {
-    return cg::gl::ShaderLibrary({b.dir}, cg::test::sourcePath("assignments/shaders"),
-                                 cg::test::sourcePath("framework/shaders"), studentNames());
+    return cg::gl::ShaderLibrary(cg::gl::ShaderSearch{{b.dir}, cg::test::sourcePath("assignments/shaders"),
+                                                      cg::test::sourcePath("framework/shaders"), studentNames()});
 }
 
 // The message of the GLSL stage harness (cg-grade's A3G* tests) running the GLSL twin of
@@ -113,7 +113,7 @@ std::string stageError(const Broken& b, const std::string& function) {
     for (const cg::grader::ProbeInput& in : probe.random(rng, 2)) {
         inputs.insert(inputs.end(), in.values.begin(), in.values.end());
     }
-    std::vector<cg::gl::GlslTodo> todos;
+    std::vector<cg::TodoHit> todos;
     try {
         cg::grader::evaluateGlslStage(probe, inputs.data(), 2, libraryOf(b), todos);
     } catch (const cg::gl::ShaderError& e) {

@@ -152,8 +152,8 @@ cg::gl::ShaderLibrary library(const std::string& studentDir) {
     }
     std::vector<std::string> dirs;
     if (!studentDir.empty()) dirs.push_back(studentDir);
-    return cg::gl::ShaderLibrary(dirs, cg::test::sourcePath("assignments/shaders"),
-                                 cg::test::sourcePath("framework/shaders"), names);
+    return cg::gl::ShaderLibrary(cg::gl::ShaderSearch{dirs, cg::test::sourcePath("assignments/shaders"),
+                                                      cg::test::sourcePath("framework/shaders"), names});
 }
 
 std::string solutionShaders() { return cg::test::sourcePath("solutions/shaders"); }
@@ -198,7 +198,7 @@ TEST_CASE("the GLSL stage harness runs the solution's shaders as the C++ solutio
     auto context = cg::gl::OffscreenContext::create();
     const cg::gl::ShaderLibrary shaders = library(solutionShaders());
     const cg::CourseApi& api = solution().api();
-    std::vector<cg::gl::GlslTodo> todos;
+    std::vector<cg::TodoHit> todos;
 
     SECTION("illuminate in shading.glsl, with the uniforms as globals") {
         Probe p = stageProbe(GlslStage::Uniforms, "shading.glsl",
@@ -298,7 +298,7 @@ TEST_CASE("the A3 GLSL twins on the solution's shaders agree with the C++ soluti
             in.insert(in.end(), inputs[i].values.begin(), inputs[i].values.end());
             p.evaluate(solution().api(), inputs[i].values.data(), &cpu[i * static_cast<size_t>(p.outputWidth)]);
         }
-        std::vector<cg::gl::GlslTodo> todos;
+        std::vector<cg::TodoHit> todos;
         compare(evaluateGlslStage(p, in.data(), inputs.size(), shaders, todos), cpu, p.outputWidth);
         CHECK(todos.empty());
     }
@@ -314,7 +314,7 @@ TEST_CASE("the A3 GLSL twins report the stub shaders' CG_TODO at their file and 
         Rng rng(1);
         std::vector<float> in;
         for (const ProbeInput& x : p.random(rng, 4)) in.insert(in.end(), x.values.begin(), x.values.end());
-        std::vector<cg::gl::GlslTodo> todos;
+        std::vector<cg::TodoHit> todos;
         const std::vector<float> out = evaluateGlslStage(p, in.data(), 4, stubs, todos);
         CHECK(out.size() == static_cast<size_t>(4 * p.outputWidth));
         // The stub's own CG_TODO line, found in its text.
@@ -323,7 +323,7 @@ TEST_CASE("the A3 GLSL twins report the stub shaders' CG_TODO at their file and 
         REQUIRE(at != std::string::npos);
         const int line = 1 + static_cast<int>(std::count(stub.begin(), stub.begin() + static_cast<long>(at), '\n'));
         bool found = false;
-        for (const cg::gl::GlslTodo& t : todos) {
+        for (const cg::TodoHit& t : todos) {
             found = found || (t.tag == p.glslTask && fs::path(t.file).filename() == p.glslFile && t.line == line);
         }
         CHECK(found);
@@ -343,7 +343,7 @@ TEST_CASE("a vertex shader without the output the stage test reads is told which
     const Probe& p = findProbe("gouraudVertex");
     Rng rng(2);
     const std::vector<float> in = p.random(rng, 1).front().values;
-    std::vector<cg::gl::GlslTodo> todos;
+    std::vector<cg::TodoHit> todos;
     const std::string message = cg::test::errorOf([&] { evaluateGlslStage(p, in.data(), 1, library(dir), todos); });
     CHECK_THAT(message, Contains("/gouraud.vert: error: the grader reads the outputs gl_Position, vColour"));
     CHECK_THAT(message, Contains("keep the stub's output declarations"));
@@ -363,7 +363,7 @@ TEST_CASE("a stage shader without main() is told so at its own file, never at th
         cg::test::writeText(dir + "/" + p.glslFile, text);
         Rng rng(3);
         const std::vector<float> in = p.random(rng, 1).front().values;
-        std::vector<cg::gl::GlslTodo> todos;
+        std::vector<cg::TodoHit> todos;
         const std::string message = cg::test::errorOf([&] { evaluateGlslStage(p, in.data(), 1, library(dir), todos); });
         INFO(function << ": " << message);
         CHECK_THAT(message, Contains("/" + p.glslFile + ": error: this shader has no `void main()`"));

@@ -2,12 +2,15 @@
 // C++ stages) and the GL path (its shaders) render the same scenes alike; the software
 // path is deterministic and draws nothing for the untouched stubs; affine
 // interpolation differs from perspective-correct where it should; specialised shaders
-// render what the uber-shader renders.
+// render what the uber-shader renders. Both paths are reached through cg::renderScene,
+// the one render entry of cg-render, the worker and cg-view, on one Frame mapping.
 #include "cg/course.h"
+#include "cg/frame.h"
 #include "cg/gl/context.h"
 #include "cg/gl/renderer.h"
 #include "cg/image_compare.h"
 #include "cg/raster/pipeline.h"
+#include "cg/render.h"
 #include "cg/runtime_config.h"
 #include "cg/scene.h"
 #include "test_support.h"
@@ -19,6 +22,14 @@ namespace {
 
 cg::RuntimeConfig config() {
     return cg::RuntimeConfig::loadFile(std::string(CG_TEST_BINARY_DIR) + "/cg-config.json");
+}
+
+// Whether there is headless GL here; says why not, for the test to skip.
+bool needGl() {
+    std::string why;
+    if (cg::test::headlessGl(&why)) return true;
+    WARN("skipped: " << why);
+    return false;
 }
 
 std::vector<std::string> a3Scenes() {
@@ -39,27 +50,25 @@ constexpr double kPathsFlip = 0.002;
 constexpr double kPathsRmse = 0.002;
 
 TEST_CASE("the software and GL renders of every assignment 3 scene agree", "[pipeline][gl]") {
-    std::string why;
-    if (!cg::test::headlessGl(&why)) {
-        WARN("skipped: " << why);
-        return;
-    }
+    if (!needGl()) return;
     const cg::RuntimeConfig c = config();
     if (!c.hasModule("solution")) {
         WARN("skipped: no solutions/ in this tree");
         return;
     }
     const cg::CourseModule solution = cg::CourseModule::load(c.module("solution").library);
-    auto context = cg::gl::OffscreenContext::create();
-    cg::gl::SceneRenderer gl(cg::gl::ShaderLibrary::forModule(c, c.module("solution")));
-    cg::raster::SoftwareRenderer software(solution);
+    cg::RenderSettings gl;
+    gl.shaders = cg::gl::shaderSearch(c, c.module("solution"));
+    cg::RenderSettings software;
+    software.path = cg::RenderPath::Software;
     const std::vector<std::string> scenes = a3Scenes();
     REQUIRE(scenes.size() >= 10);
     for (const std::string& path : scenes) {
         INFO(path);
         const cg::Scene scene = cg::loadScene(path);
         const cg::ImageComparison cmp =
-            cg::compareImages(cg::quantizeLikePng(software.render(scene)), cg::quantizeLikePng(gl.render(scene)));
+            cg::compareImages(cg::quantizeLikePng(cg::renderScene(scene, solution, software).image),
+                              cg::quantizeLikePng(cg::renderScene(scene, solution, gl).image));
         CHECK(cmp.flipMean < kPathsFlip);
         CHECK(cmp.rmse < kPathsRmse);
     }
@@ -119,18 +128,14 @@ TEST_CASE("affine interpolation moves the light pool on the grazing plane", "[pi
 }
 
 TEST_CASE("specialised shaders render what the uber-shader renders", "[pipeline][gl]") {
-    std::string why;
-    if (!cg::test::headlessGl(&why)) {
-        WARN("skipped: " << why);
-        return;
-    }
+    if (!needGl()) return;
     const cg::RuntimeConfig c = config();
     if (!c.hasModule("solution")) return;
     auto context = cg::gl::OffscreenContext::create();
     cg::gl::RendererOptions uberOptions;
     uberOptions.specialize = false;
-    cg::gl::SceneRenderer specialised(cg::gl::ShaderLibrary::forModule(c, c.module("solution")));
-    cg::gl::SceneRenderer uber(cg::gl::ShaderLibrary::forModule(c, c.module("solution")), uberOptions);
+    cg::gl::SceneRenderer specialised(cg::gl::ShaderLibrary(cg::gl::shaderSearch(c, c.module("solution"))));
+    cg::gl::SceneRenderer uber(cg::gl::ShaderLibrary(cg::gl::shaderSearch(c, c.module("solution"))), uberOptions);
     for (const char* name : {"a3_materials.json", "a3_shading_modes.json", "a3_metals.json"}) {
         INFO(name);
         const cg::Scene scene = cg::loadScene(cg::test::sourcePath(std::string("meshes/scenes/") + name));
@@ -138,4 +143,72 @@ TEST_CASE("specialised shaders render what the uber-shader renders", "[pipeline]
                                                           cg::quantizeLikePng(uber.render(scene)));
         CHECK(cmp.flipMean < 0.001);
     }
+}
+
+TEST_CASE("a frame holds the lights as the stages take them, and the mirror's own mode", "[pipeline]") {
+    cg::Scene scene;
+    scene.width = 200;
+    scene.height = 100;
+    cg::Light sun;
+    sun.type = cg::Light::Type::Directional;
+    sun.direction = glm::vec3(0.0f, -1.0f, 0.0f);  // travelling down
+    sun.intensity = glm::vec3(2.0f);
+    cg::Light bulb;
+    bulb.position = glm::vec3(1.0f, 2.0f, 3.0f);
+    bulb.intensity = glm::vec3(5.0f);
+    scene.lights = {sun, bulb};
+    cg::SceneMaterial mirror;
+    mirror.model = cg::ReflectionModel::Mirror;
+    scene.materials = {mirror};
+    cg::SceneObject object;
+    object.shading = cg::ShadingMode::Flat;
+    scene.objects = {object};
+
+    const cg::Frame frame = cg::makeFrame(scene);
+    CHECK(frame.width == 200);
+    CHECK(frame.height == 100);
+    CHECK(frame.viewProjection == frame.projection * frame.view);
+    REQUIRE(frame.directionalLights.size() == 1);
+    CHECK(frame.directionalLights[0].direction == glm::vec3(0.0f, 1.0f, 0.0f));  // L, towards the light
+    REQUIRE(frame.pointLights.size() == 1);
+    CHECK(frame.pointLights[0].position == bulb.position);
+    REQUIRE(frame.objects.size() == 1);
+    CHECK(frame.objects[0].mirror);
+    CHECK(frame.objects[0].shading == cg::ShadingMode::Phong);  // the framework's per-pixel stages
+
+    const cg::ShadingUniforms u = cg::raster::shadingUniforms(frame, frame.objects[0]);
+    CHECK(u.directionalLightCount == 1);
+    CHECK(u.directionalLights[0].direction == frame.directionalLights[0].direction);
+    CHECK(u.pointLightCount == 1);
+    CHECK(u.reflectionModel == cg::ReflectionModel::Mirror);
+}
+
+TEST_CASE("one render lists the C++ and the GLSL CG_TODOs of the stubs together", "[pipeline][gl]") {
+    if (!needGl()) return;
+    const cg::RuntimeConfig c = config();
+    const cg::CourseModule stubs = cg::CourseModule::load(c.module("stubs").library);
+    const cg::Scene scene = cg::loadScene(cg::test::sourcePath("meshes/scenes/a3_shading_modes.json"));
+    cg::RenderSettings settings;
+    settings.shaders = cg::gl::shaderSearch(c, c.module("stubs"));
+
+    stubs.resetTodos();
+    const cg::RenderResult gl = cg::renderScene(scene, stubs, settings);
+    bool glslHit = false;
+    for (const cg::TodoHit& hit : gl.todos) {
+        if (!hit.function.empty()) continue;  // a GLSL hit names no function
+        glslHit = true;
+        CHECK_THAT(cg::describeTodo(hit), Catch::Matchers::Contains("that function is not implemented yet"));
+    }
+    CHECK(glslHit);
+    CHECK_FALSE(gl.device.empty());
+
+    stubs.resetTodos();
+    settings.path = cg::RenderPath::Software;
+    const cg::RenderResult software = cg::renderScene(scene, stubs, settings);
+    CHECK(software.device == "the software rasterizer");
+    REQUIRE_FALSE(software.todos.empty());
+    for (const cg::TodoHit& hit : software.todos) CHECK_FALSE(hit.function.empty());  // C++ hits name their function
+    const std::string line = cg::describeTodo(software.todos.front());
+    CHECK(line.find(": CG_TODO(" + software.todos.front().tag + ") is still there: " +
+                    software.todos.front().function + " is not implemented yet") != std::string::npos);
 }

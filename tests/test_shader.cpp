@@ -5,6 +5,7 @@
 #include "test_support.h"
 
 #include <catch2/catch.hpp>
+#include <nlohmann/json.hpp>
 
 using Catch::Matchers::Contains;
 
@@ -28,7 +29,7 @@ Tree makeTree(const std::string& name) {
 }
 
 cg::gl::ShaderLibrary library(const Tree& t) {
-    return cg::gl::ShaderLibrary({t.student}, t.stub, t.framework, {"brdf.glsl"});
+    return cg::gl::ShaderLibrary(cg::gl::ShaderSearch{{t.student}, t.stub, t.framework, {"brdf.glsl"}});
 }
 
 }  // namespace
@@ -44,6 +45,19 @@ TEST_CASE("student names resolve in the submission, then the stubs, others only 
     CHECK(lib.resolve("cg/common.glsl") == t.framework + "/cg/common.glsl");
     CHECK_THROWS_WITH(lib.resolve("nothing.glsl"), Contains("no shader \"nothing.glsl\""));
     CHECK_THROWS_WITH(lib.resolve("../secret.glsl"), Contains("may not contain .."));
+}
+
+TEST_CASE("a shader search travels as JSON and comes back the same", "[shader]") {
+    const cg::gl::ShaderSearch search{{"/sub/shaders", "/module/shaders"}, "/stubs", "/framework", {"brdf.glsl", "phong.frag"}};
+    const nlohmann::json json = search;
+    CHECK(json.at("student_dirs").size() == 2);
+    CHECK(json.at("stub_dir") == "/stubs");
+    const cg::gl::ShaderSearch back = json.get<cg::gl::ShaderSearch>();
+    CHECK(back.studentDirs == search.studentDirs);
+    CHECK(back.stubDir == search.stubDir);
+    CHECK(back.frameworkDir == search.frameworkDir);
+    CHECK(back.studentNames == search.studentNames);
+    CHECK(search.folders() == std::vector<std::string>{"/sub/shaders", "/module/shaders", "/stubs", "/framework"});
 }
 
 TEST_CASE("includes are inlined once each, each line of the text knowing its file and line", "[shader]") {

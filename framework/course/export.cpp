@@ -8,7 +8,7 @@
 namespace cg::course {
 void resetTodos();
 int todoCount();
-TodoHit todoAt(int index);
+TodoRecord todoAt(int index);
 }  // namespace cg::course
 
 extern "C" __attribute__((visibility("default"))) const cg::CourseApi* cg_course_api() {

@@ -10,12 +10,12 @@ std::atomic<unsigned> todoGeneration{1};
 
 namespace {
 std::mutex mutex;
-std::vector<TodoHit> hits;
+std::vector<TodoRecord> hits;
 }  // namespace
 
 void reportTodo(const char* tag, const char* file, int line, const char* function) {
     std::lock_guard<std::mutex> lock(mutex);
-    for (const TodoHit& hit : hits) {
+    for (const TodoRecord& hit : hits) {
         if (hit.line == line && hit.file == file) return;
     }
     hits.push_back({tag, file, line, function});
@@ -32,7 +32,7 @@ int todoCount() {
     return static_cast<int>(hits.size());
 }
 
-TodoHit todoAt(int index) {
+TodoRecord todoAt(int index) {
     std::lock_guard<std::mutex> lock(mutex);
     if (index < 0 || index >= static_cast<int>(hits.size())) return {"", "", 0, ""};
     return hits[static_cast<size_t>(index)];

@@ -59,8 +59,19 @@ CourseModule::~CourseModule() {
 std::vector<TodoHit> CourseModule::todos() const {
     std::vector<TodoHit> out;
     const int n = api_->todoCount();
-    for (int i = 0; i < n; ++i) out.push_back(api_->todoAt(i));
+    // A null string from a module is read as empty, not followed.
+    auto text = [](const char* s) { return s ? std::string(s) : std::string(); };
+    for (int i = 0; i < n; ++i) {
+        const TodoRecord hit = api_->todoAt(i);
+        out.push_back({text(hit.tag), text(hit.file), hit.line, text(hit.function)});
+    }
     return out;
+}
+
+std::string describeTodo(const TodoHit& hit) {
+    const std::string what = hit.function.empty() ? "that function" : hit.function;
+    return displayPath(hit.file) + ":" + std::to_string(hit.line) + ": CG_TODO(" + hit.tag +
+           ") is still there: " + what + " is not implemented yet";
 }
 
 }  // namespace cg

@@ -5,16 +5,13 @@
 //   cg-render scene.json -o out.png --path software     (the software rasterizer)
 //   cg-render scene.json -o out.png --shader-dir DIR    (student shader files from DIR first)
 #include "cg/course.h"
-#include "cg/gl/context.h"
-#include "cg/gl/renderer.h"
-#include "cg/raster/pipeline.h"
+#include "cg/render.h"
 #include "cg/runtime_config.h"
 #include "cg/scene.h"
 
 #include <CLI/CLI.hpp>
 #include <chrono>
 #include <cstdio>
-#include <set>
 
 int main(int argc, char** argv) {
     CLI::App app{"Renders a scene file to a PNG image, headlessly (OSMesa or EGL)."};
@@ -46,50 +43,24 @@ int main(int argc, char** argv) {
         if (width > 0) scene.width = width;
         if (height > 0) scene.height = height;
 
+        cg::RenderSettings settings;
+        settings.path = path == "software" ? cg::RenderPath::Software : cg::RenderPath::GL;
+        settings.backend = cg::gl::parseBackend(backend);
+        settings.shaders = cg::gl::shaderSearch(config, module, shaderDir);
+        settings.specialize = !uber;
+        settings.pipeline.threads = threads;
+        settings.pipeline.interpolation =
+            affine ? cg::raster::Interpolation::Affine : cg::raster::Interpolation::Perspective;
+        const cg::CourseModule course = cg::CourseModule::load(module.library);
+
         const auto start = std::chrono::steady_clock::now();
-        cg::Image image;
-        std::string device;
-        std::vector<std::string> notes;
-        if (path == "software") {
-            const cg::CourseModule course = cg::CourseModule::load(module.library);
-            cg::raster::PipelineOptions options;
-            options.threads = threads;
-            options.interpolation = affine ? cg::raster::Interpolation::Affine : cg::raster::Interpolation::Perspective;
-            cg::raster::SoftwareRenderer renderer(course, options);
-            image = renderer.render(scene);
-            device = "the software rasterizer";
-            for (const cg::TodoHit& todo : course.todos()) {
-                notes.push_back(cg::displayPath(todo.file) + ":" + std::to_string(todo.line) + ": CG_TODO(" + todo.tag +
-                                ") is still there: " + todo.function + " is not implemented yet");
-            }
-        } else {
-            auto context = cg::gl::OffscreenContext::create(cg::gl::parseBackend(backend));
-            cg::gl::RendererOptions options;
-            options.specialize = !uber;
-            cg::gl::ShaderLibrary library = cg::gl::ShaderLibrary::forModule(config, module);
-            if (!shaderDir.empty()) {
-                std::vector<std::string> dirs{shaderDir};
-                dirs.insert(dirs.end(), module.shaderDirs.begin(), module.shaderDirs.end());
-                std::set<std::string> names;
-                for (const std::string& file : config.studentFiles()) {
-                    if (file.rfind("shaders/", 0) == 0) names.insert(file.substr(8));
-                }
-                library = cg::gl::ShaderLibrary(dirs, config.stubShaderDir(), config.frameworkShaderDir(), names);
-            }
-            cg::gl::SceneRenderer renderer(library, options);
-            image = renderer.render(scene);
-            device = context->description();
-            for (const cg::gl::GlslTodo& todo : renderer.todos()) {
-                notes.push_back(todo.file + ":" + std::to_string(todo.line) + ": CG_TODO(" + todo.tag +
-                                ") is still there: that function is not implemented yet");
-            }
-        }
+        const cg::RenderResult result = cg::renderScene(scene, course, settings);
         const double ms =
             std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
-        cg::writePng(image, output);
+        cg::writePng(result.image, output);
         std::printf("%s: %dx%d, %zu objects, %.0f ms on %s\n", output.c_str(), scene.width, scene.height,
-                    scene.objects.size(), ms, device.c_str());
-        for (const std::string& note : notes) std::printf("note: %s\n", note.c_str());
+                    scene.objects.size(), ms, result.device.c_str());
+        for (const cg::TodoHit& todo : result.todos) std::printf("note: %s\n", cg::describeTodo(todo).c_str());
     } catch (const cg::gl::ShaderError& e) {
         // Each line starts with file:line, as a compiler's do, for editors to jump to.
         std::fprintf(stderr, "cg-render: the shaders do not compile or link:\n%s\n", e.what());

@@ -381,8 +381,8 @@ int App::run() {
         }
         if (!todosPrinted_ && frame_ == 1) {
             todosPrinted_ = true;
-            for (const gl::GlslTodo& todo : current.front().impl->glslTodos()) {
-                std::printf("note: %s:%d: CG_TODO(%s) is still there\n", todo.file.c_str(), todo.line, todo.tag.c_str());
+            for (const TodoHit& todo : current.front().impl->todos(current.front().path)) {
+                std::printf("note: %s\n", describeTodo(todo).c_str());
             }
             std::printf("cg-view: first frame drawn\n");
             std::fflush(stdout);

@@ -4,8 +4,6 @@
 
 namespace cg::view {
 
-const char* toString(RenderPath path) { return path == RenderPath::GL ? "GL" : "software"; }
-
 namespace {
 
 // What decides which programs a scene needs: each object's model and shading mode, and
@@ -31,47 +29,35 @@ void clearTo(glm::vec3 colour) {
 
 Implementation::Implementation(const RuntimeConfig& config, const ModuleInfo& module, std::string shaderDir,
                                int threads)
-    : config_(config), module_(module), shaderDir_(std::move(shaderDir)), threads_(threads) {}
+    : module_(module), shaders_(gl::shaderSearch(config, module, shaderDir)), threads_(threads) {}
 
 const CourseModule& Implementation::course() {
     if (!course_) course_ = std::make_unique<CourseModule>(CourseModule::load(module_.library));
     return *course_;
 }
 
-gl::ShaderLibrary Implementation::library() const {
-    if (shaderDir_.empty()) return gl::ShaderLibrary::forModule(config_, module_);
-    std::vector<std::string> dirs{shaderDir_};
-    dirs.insert(dirs.end(), module_.shaderDirs.begin(), module_.shaderDirs.end());
-    std::set<std::string> names;
-    const std::string prefix = "shaders/";
-    for (const std::string& file : config_.studentFiles()) {
-        if (file.rfind(prefix, 0) == 0) names.insert(file.substr(prefix.size()));
-    }
-    return gl::ShaderLibrary(dirs, config_.stubShaderDir(), config_.frameworkShaderDir(), names);
-}
-
-std::vector<std::string> Implementation::shaderFolders() const {
-    std::vector<std::string> folders;
-    if (!shaderDir_.empty()) folders.push_back(shaderDir_);
-    folders.insert(folders.end(), module_.shaderDirs.begin(), module_.shaderDirs.end());
-    folders.push_back(config_.stubShaderDir());
-    folders.push_back(config_.frameworkShaderDir());
-    return folders;
+std::unique_ptr<FrameRenderer> Implementation::makeRenderer(RenderPath path) {
+    RenderSettings settings;
+    settings.path = path;
+    settings.shaders = shaders_;
+    settings.pipeline.threads = threads_;
+    return std::make_unique<FrameRenderer>(course(), settings);
 }
 
 std::string Implementation::draw(RenderPath path, const Scene& scene, RenderTarget& target, int width, int height) {
+    // The GL path draws straight into the view's target; the software path's image is
+    // uploaded into it.
     return path == RenderPath::GL ? drawGl(scene, target, width, height) : drawSoftware(scene, target, width, height);
 }
 
 std::string Implementation::drawGl(const Scene& scene, RenderTarget& target, int width, int height) {
-    if (!gl_) gl_ = std::make_unique<gl::SceneRenderer>(library());
-    const float aspect = static_cast<float>(width) / static_cast<float>(height);
     target.bind(width, height);
     const std::string key = programKey(scene);
     std::string error = brokenKey_ == key ? brokenError_ : std::string();
     if (error.empty()) {
         try {
-            gl_->draw(scene, aspect);
+            if (!gl_) gl_ = makeRenderer(RenderPath::GL);
+            gl_->draw(makeFrame(scene, width, height));
             lastGood_ = scene;
             return reloadError_;
         } catch (const Error& e) {
@@ -83,12 +69,12 @@ std::string Implementation::drawGl(const Scene& scene, RenderTarget& target, int
     // The last scene that drew, seen from the current camera and lights: what the
     // student had before the change that broke.
     target.bind(width, height);
-    if (lastGood_) {
+    if (gl_ && lastGood_) {
         Scene fallback = *lastGood_;
         fallback.camera = scene.camera;
         fallback.lights = scene.lights;
         try {
-            gl_->draw(fallback, aspect);
+            gl_->draw(makeFrame(fallback, width, height));
         } catch (const Error&) {
             clearTo(scene.background);
         }
@@ -100,12 +86,8 @@ std::string Implementation::drawGl(const Scene& scene, RenderTarget& target, int
 
 std::string Implementation::drawSoftware(const Scene& scene, RenderTarget& target, int width, int height) {
     try {
-        if (!software_) {
-            raster::PipelineOptions options;
-            options.threads = threads_;
-            software_ = std::make_unique<raster::SoftwareRenderer>(course(), options);
-        }
-        target.upload(software_->render(scene, width, height));
+        if (!software_) software_ = makeRenderer(RenderPath::Software);
+        target.upload(software_->render(makeFrame(scene, width, height)));
         return "";
     } catch (const Error& e) {
         target.bind(width, height);
@@ -118,11 +100,11 @@ void Implementation::shadersChanged(const Scene& scene) {
     brokenKey_.clear();
     brokenError_.clear();
     if (!gl_) return;  // nothing compiled yet: the next draw reads the files anyway
-    auto candidate = std::make_unique<gl::SceneRenderer>(library());
     RenderTarget scratch;
     scratch.bind(8, 8);
     try {
-        candidate->draw(scene, 1.0f);
+        std::unique_ptr<FrameRenderer> candidate = makeRenderer(RenderPath::GL);
+        candidate->draw(makeFrame(scene, 8, 8));
         gl_ = std::move(candidate);
         reloadError_.clear();
     } catch (const Error& e) {
@@ -130,6 +112,9 @@ void Implementation::shadersChanged(const Scene& scene) {
     }
 }
 
-std::vector<gl::GlslTodo> Implementation::glslTodos() const { return gl_ ? gl_->todos() : std::vector<gl::GlslTodo>{}; }
+std::vector<TodoHit> Implementation::todos(RenderPath path) const {
+    const FrameRenderer* renderer = path == RenderPath::GL ? gl_.get() : software_.get();
+    return renderer ? renderer->todos() : std::vector<TodoHit>{};
+}
 
 }  // namespace cg::view

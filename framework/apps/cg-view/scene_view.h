@@ -1,10 +1,10 @@
 #pragma once
 // One implementation of the contract (a course module and its shaders) as the viewer
-// draws it, on either path. The GL path keeps the last shaders that compiled: a
-// shader saved with an error is reported and the previous program keeps drawing.
+// draws it, on either path, through the framework's one render path (cg/render.h). The
+// GL path keeps the last shaders that compiled: a shader saved with an error is
+// reported and the previous program keeps drawing.
 #include "cg/course.h"
-#include "cg/gl/renderer.h"
-#include "cg/raster/pipeline.h"
+#include "cg/render.h"
 #include "cg/runtime_config.h"
 #include "display.h"
 
@@ -14,9 +14,6 @@
 #include <vector>
 
 namespace cg::view {
-
-enum class RenderPath { GL, Software };
-const char* toString(RenderPath path);
 
 class Implementation {
 public:
@@ -29,7 +26,7 @@ public:
     // use, throws cg::Error naming the library.
     const CourseModule& course();
     // The folders its shader files come from, for the hot-reload watch.
-    std::vector<std::string> shaderFolders() const;
+    std::vector<std::string> shaderFolders() const { return shaders_.folders(); }
 
     // Draws the scene into `target` at width x height; returns the error to show over
     // the view, or "" when there is none.
@@ -39,21 +36,21 @@ public:
     // switches to it if they compile; otherwise keeps the old one and the error.
     void shadersChanged(const Scene& scene);
 
-    // CG_TODOs still in the student shaders drawn so far.
-    std::vector<gl::GlslTodo> glslTodos() const;
+    // The CG_TODOs the path's renderer has met so far (the module's C++, and on the GL
+    // path the student shaders'), as cg-render lists them.
+    std::vector<TodoHit> todos(RenderPath path) const;
 
 private:
-    gl::ShaderLibrary library() const;
+    std::unique_ptr<FrameRenderer> makeRenderer(RenderPath path);
     std::string drawGl(const Scene& scene, RenderTarget& target, int width, int height);
     std::string drawSoftware(const Scene& scene, RenderTarget& target, int width, int height);
 
-    const RuntimeConfig& config_;
     ModuleInfo module_;
-    std::string shaderDir_;
+    gl::ShaderSearch shaders_;
     int threads_;
     std::unique_ptr<CourseModule> course_;
-    std::unique_ptr<raster::SoftwareRenderer> software_;
-    std::unique_ptr<gl::SceneRenderer> gl_;
+    std::unique_ptr<FrameRenderer> software_;
+    std::unique_ptr<FrameRenderer> gl_;
     std::string reloadError_;        // the last hot reload's compile error, until one succeeds
     std::optional<Scene> lastGood_;  // the last scene gl_ drew without an error
     std::string brokenKey_;          // programs of this key failed; not retried every frame

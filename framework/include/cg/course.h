@@ -8,6 +8,20 @@
 
 namespace cg {
 
+// A CG_TODO(tag) still in a student's code: reached by the module's C++ code, or
+// present in a student shader of a program that was compiled (function empty then).
+struct TodoHit {
+    std::string tag;       // "A1T1"
+    std::string file;      // C++: the .cpp as the compiler saw it; GLSL: as the shader library shows it
+    int line = 0;
+    std::string function;  // "reflection"; empty for a GLSL hit
+};
+
+// The line cg-render prints for a hit (after "note: "), file:line first so that editors
+// jump to it: "a1_vectors/vectors.cpp:12: CG_TODO(A1T1) is still there: reflection is
+// not implemented yet".
+std::string describeTodo(const TodoHit& hit);
+
 class CourseModule {
 public:
     // Opens the module and checks its table; throws cg::Error naming the file and

@@ -10,8 +10,10 @@
 
 namespace cg {
 
-// One CG_TODO a module's code has reached (see assignments/include/cg/todo.h).
-struct TodoHit {
+// One CG_TODO a module's code has reached (see assignments/include/cg/todo.h), as it
+// crosses the module boundary: strings in the module's own memory. The host copies it
+// into a cg::TodoHit (cg/course.h).
+struct TodoRecord {
     const char* tag;       // "A1T1"
     const char* file;      // the .cpp file, as the compiler saw it
     int line;
@@ -57,7 +59,7 @@ struct CourseApi {
     // The CG_TODOs reached since the last resetTodos(), in the order first reached.
     void (*resetTodos)();
     int (*todoCount)();
-    TodoHit (*todoAt)(int index);
+    TodoRecord (*todoAt)(int index);
 };
 
 }  // namespace cg

@@ -3,7 +3,6 @@
 
 #include <algorithm>
 #include <glad/gl.h>
-#include <glm/gtc/matrix_inverse.hpp>
 #include <glm/gtc/type_ptr.hpp>
 
 namespace cg::gl {
@@ -57,7 +56,7 @@ Image Framebuffer::read() const {
 // ---------------------------------------------------------------------------
 struct SceneRenderer::Program {
     GLuint id = 0;
-    std::vector<GlslTodo> todos;
+    std::vector<TodoHit> todos;
     ~Program() {
         if (id) glDeleteProgram(id);
     }
@@ -82,12 +81,12 @@ SceneRenderer::~SceneRenderer() = default;
 
 void SceneRenderer::reloadShaders() { programs_.clear(); }
 
-std::vector<GlslTodo> SceneRenderer::todos() const {
-    std::vector<GlslTodo> all;
+std::vector<TodoHit> SceneRenderer::todos() const {
+    std::vector<TodoHit> all;
     for (const auto& [key, program] : programs_) {
-        for (const GlslTodo& todo : program->todos) {
+        for (const TodoHit& todo : program->todos) {
             bool known = false;
-            for (const GlslTodo& t : all) known = known || (t.file == todo.file && t.line == todo.line);
+            for (const TodoHit& t : all) known = known || (t.file == todo.file && t.line == todo.line);
             if (!known) all.push_back(todo);
         }
     }
@@ -101,22 +100,19 @@ struct LightCounts {
     int directional = 0;
 };
 
-LightCounts countLights(const Scene& scene) {
-    LightCounts counts;
-    for (const Light& light : scene.lights) {
-        (light.type == Light::Type::Point ? counts.point : counts.directional)++;
-    }
-    return counts;
+LightCounts countLights(const Frame& frame) {
+    return {static_cast<int>(frame.pointLights.size()), static_cast<int>(frame.directionalLights.size())};
 }
 
 // Which shader pair draws which object: assignment 1's mirror is the framework's own;
 // every other model is drawn by the student's shaders of the object's shading mode.
-void programFiles(const SceneMaterial& material, ShadingMode mode, std::string& vertex, std::string& fragment) {
-    if (material.model == ReflectionModel::Mirror) {
+void programFiles(const FrameObject& object, std::string& vertex, std::string& fragment) {
+    if (object.mirror) {
         vertex = "cg/surface.vert";
         fragment = "cg/mirror.frag";
         return;
     }
+    const ShadingMode mode = object.shading;
     const char* name = mode == ShadingMode::Flat ? "flat" : mode == ShadingMode::Gouraud ? "gouraud" : "phong";
     vertex = std::string(name) + ".vert";
     fragment = std::string(name) + ".frag";
@@ -127,18 +123,17 @@ int modelNumber(ReflectionModel model) { return glslModelNumber(model); }
 
 }  // namespace
 
-const SceneRenderer::Program& SceneRenderer::program(const Scene& scene, const SceneObject& object) {
-    const SceneMaterial& material = scene.materials.at(static_cast<size_t>(object.material));
+const SceneRenderer::Program& SceneRenderer::program(const Frame& frame, const FrameObject& object) {
     std::string vertex, fragment;
-    programFiles(material, object.shading, vertex, fragment);
+    programFiles(object, vertex, fragment);
     std::string prologue;
     if (options_.specialize) {
-        const LightCounts lights = countLights(scene);
+        const LightCounts lights = countLights(frame);
         prologue = "#define CG_NUM_POINT_LIGHTS " + std::to_string(lights.point) +
                    "\n#define CG_POINT_LIGHT_CAPACITY " + std::to_string(std::max(lights.point, 1)) +
                    "\n#define CG_NUM_DIR_LIGHTS " + std::to_string(lights.directional) +
                    "\n#define CG_DIR_LIGHT_CAPACITY " + std::to_string(std::max(lights.directional, 1)) +
-                   "\n#define CG_MODEL " + std::to_string(modelNumber(material.model)) + "\n";
+                   "\n#define CG_MODEL " + std::to_string(modelNumber(object.reflectionModel)) + "\n";
     } else {
         const std::string capacity = std::to_string(kMaxDynamicLights);
         prologue = "#define CG_DYNAMIC 1\n#define CG_NUM_POINT_LIGHTS uPointLightCount\n#define CG_POINT_LIGHT_CAPACITY " +
@@ -220,8 +215,8 @@ const SceneRenderer::GpuMesh& SceneRenderer::mesh(const std::shared_ptr<const Me
     return *(meshes_[key] = std::move(gpu));
 }
 
-void SceneRenderer::draw(const Scene& scene, float aspect) {
-    glClearColor(scene.background.r, scene.background.g, scene.background.b, 1.0f);
+void SceneRenderer::draw(const Frame& frame) {
+    glClearColor(frame.background.r, frame.background.g, frame.background.b, 1.0f);
     glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
     glEnable(GL_DEPTH_TEST);
     glDepthFunc(GL_LESS);
@@ -229,31 +224,27 @@ void SceneRenderer::draw(const Scene& scene, float aspect) {
     glCullFace(GL_BACK);
     glFrontFace(GL_CCW);
 
-    const glm::mat4 view = scene.camera.view();
-    const glm::mat4 projection = scene.camera.projection(aspect);
-    for (const SceneObject& object : scene.objects) {
-        const Program& p = program(scene, object);
-        const SceneMaterial& material = scene.materials.at(static_cast<size_t>(object.material));
-        const bool perTriangle = object.shading == ShadingMode::Flat && material.model != ReflectionModel::Mirror;
-        const GpuMesh& gpu = mesh(object.mesh, perTriangle);
+    const LightCounts lights = countLights(frame);
+    for (const FrameObject& object : frame.objects) {
+        const Program& p = program(frame, object);
+        // The mirror's shading is Phong in the frame, so only a flat object of the
+        // student's takes per-triangle data.
+        const GpuMesh& gpu = mesh(object.mesh, object.shading == ShadingMode::Flat);
         glUseProgram(p.id);
-        const glm::mat3 normalMatrix = glm::inverseTranspose(glm::mat3(object.modelMatrix));
-        glUniformMatrix4fv(p.uniform("uModel"), 1, GL_FALSE, glm::value_ptr(object.modelMatrix));
-        glUniformMatrix4fv(p.uniform("uView"), 1, GL_FALSE, glm::value_ptr(view));
-        glUniformMatrix4fv(p.uniform("uProjection"), 1, GL_FALSE, glm::value_ptr(projection));
-        const glm::mat4 viewProjection = projection * view;
-        glUniformMatrix4fv(p.uniform("uViewProjection"), 1, GL_FALSE, glm::value_ptr(viewProjection));
-        glUniformMatrix3fv(p.uniform("uNormalMatrix"), 1, GL_FALSE, glm::value_ptr(normalMatrix));
-        glUniform3fv(p.uniform("uCameraPosition"), 1, glm::value_ptr(scene.camera.eye));
-        glUniform3fv(p.uniform("uAmbient"), 1, glm::value_ptr(scene.ambient));
-        glUniform3fv(p.uniform("uBackground"), 1, glm::value_ptr(scene.background));
+        glUniformMatrix4fv(p.uniform("uModel"), 1, GL_FALSE, glm::value_ptr(object.model));
+        glUniformMatrix4fv(p.uniform("uView"), 1, GL_FALSE, glm::value_ptr(frame.view));
+        glUniformMatrix4fv(p.uniform("uProjection"), 1, GL_FALSE, glm::value_ptr(frame.projection));
+        glUniformMatrix4fv(p.uniform("uViewProjection"), 1, GL_FALSE, glm::value_ptr(frame.viewProjection));
+        glUniformMatrix3fv(p.uniform("uNormalMatrix"), 1, GL_FALSE, glm::value_ptr(object.normalMatrix));
+        glUniform3fv(p.uniform("uCameraPosition"), 1, glm::value_ptr(frame.eye));
+        glUniform3fv(p.uniform("uAmbient"), 1, glm::value_ptr(frame.ambient));
+        glUniform3fv(p.uniform("uBackground"), 1, glm::value_ptr(frame.background));
 
-        const Material& m = material.params;
+        const Material& m = object.material;
         if (!options_.specialize) {
-            glUniform1i(p.uniform("uReflectionModel"), modelNumber(material.model));
-            const LightCounts lights = countLights(scene);
+            glUniform1i(p.uniform("uReflectionModel"), modelNumber(object.reflectionModel));
             if (lights.point > kMaxDynamicLights || lights.directional > kMaxDynamicLights) {
-                throw Error(scene.path + ": the uber-shader holds at most " + std::to_string(kMaxDynamicLights) +
+                throw Error(frame.scenePath + ": the uber-shader holds at most " + std::to_string(kMaxDynamicLights) +
                             " lights of each kind");
             }
             glUniform1i(p.uniform("uPointLightCount"), lights.point);
@@ -268,20 +259,17 @@ void SceneRenderer::draw(const Scene& scene, float aspect) {
         glUniform3fv(p.uniform("uMaterial.k"), 1, glm::value_ptr(m.k));
         glUniform2fv(p.uniform("uMaterial.alpha"), 1, glm::value_ptr(m.alpha));
 
-        int point = 0, directional = 0;
-        for (const Light& light : scene.lights) {
-            std::string index;
-            if (light.type == Light::Type::Point) {
-                index = "[" + std::to_string(point++) + "]";
-                glUniform3fv(p.uniform(("uPointLightPosition" + index).c_str()), 1, glm::value_ptr(light.position));
-                glUniform3fv(p.uniform(("uPointLightIntensity" + index).c_str()), 1, glm::value_ptr(light.intensity));
-            } else {
-                index = "[" + std::to_string(directional++) + "]";
-                // The shaders get L, the direction towards the light.
-                const glm::vec3 towards = -light.direction;
-                glUniform3fv(p.uniform(("uDirLightDirection" + index).c_str()), 1, glm::value_ptr(towards));
-                glUniform3fv(p.uniform(("uDirLightIrradiance" + index).c_str()), 1, glm::value_ptr(light.intensity));
-            }
+        for (size_t i = 0; i < frame.pointLights.size(); ++i) {
+            const std::string index = "[" + std::to_string(i) + "]";
+            const PointLight& light = frame.pointLights[i];
+            glUniform3fv(p.uniform(("uPointLightPosition" + index).c_str()), 1, glm::value_ptr(light.position));
+            glUniform3fv(p.uniform(("uPointLightIntensity" + index).c_str()), 1, glm::value_ptr(light.intensity));
+        }
+        for (size_t i = 0; i < frame.directionalLights.size(); ++i) {
+            const std::string index = "[" + std::to_string(i) + "]";
+            const DirectionalLight& light = frame.directionalLights[i];
+            glUniform3fv(p.uniform(("uDirLightDirection" + index).c_str()), 1, glm::value_ptr(light.direction));
+            glUniform3fv(p.uniform(("uDirLightIrradiance" + index).c_str()), 1, glm::value_ptr(light.irradiance));
         }
         glBindVertexArray(gpu.vao);
         if (gpu.indexed) {
@@ -294,10 +282,10 @@ void SceneRenderer::draw(const Scene& scene, float aspect) {
     glUseProgram(0);
 }
 
-Image SceneRenderer::render(const Scene& scene) {
-    Framebuffer target(scene.width, scene.height);
+Image SceneRenderer::render(const Frame& frame) {
+    Framebuffer target(frame.width, frame.height);
     target.bind();
-    draw(scene, static_cast<float>(scene.width) / static_cast<float>(scene.height));
+    draw(frame);
     glFinish();
     return target.read();
 }

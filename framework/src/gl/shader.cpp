@@ -2,6 +2,8 @@
 
 #include "cg/runtime_config.h"
 
+#include <nlohmann/json.hpp>
+
 #include <filesystem>
 #include <fstream>
 #include <glad/gl.h>
@@ -102,7 +104,7 @@ public:
             }
             if (student) {
                 for (std::sregex_iterator it(code.begin(), code.end(), todoPattern()), end; it != end; ++it) {
-                    out.todos.push_back({(*it)[1].str(), shown, number});
+                    out.todos.push_back({(*it)[1].str(), shown, number, ""});
                 }
             }
             append(line, index, number);
@@ -170,21 +172,43 @@ std::string ShaderSource::mapLog(const std::string& driverLog) const {
     return mapped;
 }
 
-ShaderLibrary::ShaderLibrary(std::vector<std::string> studentDirs, std::string stubDir,
-                             std::string frameworkDir, std::set<std::string> studentNames)
-    : studentDirs_(std::move(studentDirs)),
-      stubDir_(std::move(stubDir)),
-      frameworkDir_(std::move(frameworkDir)),
-      studentNames_(std::move(studentNames)) {}
+std::vector<std::string> ShaderSearch::folders() const {
+    std::vector<std::string> all = studentDirs;
+    all.push_back(stubDir);
+    all.push_back(frameworkDir);
+    return all;
+}
 
-ShaderLibrary ShaderLibrary::forModule(const RuntimeConfig& config, const ModuleInfo& module) {
-    std::set<std::string> names;
+ShaderSearch shaderSearch(const RuntimeConfig& config, const ModuleInfo& module, const std::string& firstDir) {
+    ShaderSearch search;
+    if (!firstDir.empty()) search.studentDirs.push_back(firstDir);
+    search.studentDirs.insert(search.studentDirs.end(), module.shaderDirs.begin(), module.shaderDirs.end());
+    search.stubDir = config.stubShaderDir();
+    search.frameworkDir = config.frameworkShaderDir();
+    // assignments/student-files.txt names every student file from the assignments
+    // folder; the shaders among them are named here as the shaders #include them.
     const std::string prefix = "shaders/";
     for (const std::string& file : config.studentFiles()) {
-        if (file.rfind(prefix, 0) == 0) names.insert(file.substr(prefix.size()));
+        if (file.rfind(prefix, 0) == 0) search.studentNames.insert(file.substr(prefix.size()));
     }
-    return ShaderLibrary(module.shaderDirs, config.stubShaderDir(), config.frameworkShaderDir(), names);
+    return search;
 }
+
+void to_json(nlohmann::json& out, const ShaderSearch& search) {
+    out = {{"student_dirs", search.studentDirs},
+           {"stub_dir", search.stubDir},
+           {"framework_dir", search.frameworkDir},
+           {"student_names", search.studentNames}};
+}
+
+void from_json(const nlohmann::json& in, ShaderSearch& search) {
+    search.studentDirs = in.at("student_dirs").get<std::vector<std::string>>();
+    search.stubDir = in.at("stub_dir").get<std::string>();
+    search.frameworkDir = in.at("framework_dir").get<std::string>();
+    search.studentNames = in.at("student_names").get<std::set<std::string>>();
+}
+
+ShaderLibrary::ShaderLibrary(ShaderSearch search) : search_(std::move(search)) {}
 
 namespace {
 
@@ -235,14 +259,14 @@ std::string ShaderLibrary::resolve(const std::string& name) const {
     checkName(name);
     std::string found;
     if (isStudentFile(name)) {
-        for (const std::string& dir : studentDirs_) {
+        for (const std::string& dir : search_.studentDirs) {
             if (findIn(dir, name, found)) return found;
         }
-        if (findIn(stubDir_, name, found)) return found;
+        if (findIn(search_.stubDir, name, found)) return found;
         throw Error("the student shader \"" + name + "\" is in neither the submission nor assignments/shaders");
     }
-    if (findIn(frameworkDir_, name, found)) return found;
-    throw Error("no shader \"" + name + "\" in " + frameworkDir_ +
+    if (findIn(search_.frameworkDir, name, found)) return found;
+    throw Error("no shader \"" + name + "\" in " + search_.frameworkDir +
                 " (student files are only those listed in assignments/student-files.txt)");
 }
 

@@ -5,7 +5,6 @@
 #include "cg/math.h"
 
 #include <glm/glm.hpp>
-#include <glm/gtc/matrix_inverse.hpp>
 
 namespace cg::raster {
 
@@ -62,54 +61,35 @@ glm::vec3 mirrorFragment(const float* a, uint32_t, const void* user) {
 
 }  // namespace
 
-SceneLights sceneLights(const Scene& scene) {
-    SceneLights lights;
-    for (const Light& light : scene.lights) {
-        if (light.type == Light::Type::Point) {
-            lights.points.push_back({light.position, light.intensity});
-        } else {
-            lights.directionals.push_back({-light.direction, light.intensity});  // the stages get L, towards the light
-        }
-    }
-    return lights;
-}
-
-ShadingUniforms shadingUniforms(const Scene& scene, const SceneObject& object, const SceneLights& lights,
-                                float aspect) {
-    const SceneMaterial& material = scene.materials.at(static_cast<size_t>(object.material));
+ShadingUniforms shadingUniforms(const Frame& frame, const FrameObject& object) {
     ShadingUniforms u;
-    u.model = object.modelMatrix;
-    u.normalMatrix = glm::inverseTranspose(glm::mat3(object.modelMatrix));
-    u.viewProjection = scene.camera.projection(aspect) * scene.camera.view();
-    u.eye = scene.camera.eye;
-    u.reflectionModel = material.model;
-    u.material = material.params;
-    u.ambient = scene.ambient;
-    u.pointLights = lights.points.data();
-    u.pointLightCount = static_cast<int>(lights.points.size());
-    u.directionalLights = lights.directionals.data();
-    u.directionalLightCount = static_cast<int>(lights.directionals.size());
+    u.model = object.model;
+    u.normalMatrix = object.normalMatrix;
+    u.viewProjection = frame.viewProjection;
+    u.eye = frame.eye;
+    u.reflectionModel = object.reflectionModel;
+    u.material = object.material;
+    u.ambient = frame.ambient;
+    u.pointLights = frame.pointLights.data();
+    u.pointLightCount = static_cast<int>(frame.pointLights.size());
+    u.directionalLights = frame.directionalLights.data();
+    u.directionalLightCount = static_cast<int>(frame.directionalLights.size());
     return u;
 }
 
 SoftwareRenderer::SoftwareRenderer(const CourseModule& module, PipelineOptions options)
     : module_(module), options_(options), rasterizer_(options.threads) {}
 
-Image SoftwareRenderer::render(const Scene& scene) { return render(scene, scene.width, scene.height); }
-
-Image SoftwareRenderer::render(const Scene& scene, int width, int height) {
+Image SoftwareRenderer::render(const Frame& frame) {
     const CourseApi& api = module_.api();
-    const SceneLights lights = sceneLights(scene);
-    const float aspect = static_cast<float>(width) / static_cast<float>(height);
-    const glm::mat4 viewProjection = scene.camera.projection(aspect) * scene.camera.view();
+    const glm::mat4& viewProjection = frame.viewProjection;
 
-    rasterizer_.begin(width, height, scene.background);
+    rasterizer_.begin(frame.width, frame.height, frame.background);
     std::vector<std::unique_ptr<DrawData>> draws;
-    for (const SceneObject& object : scene.objects) {
-        const SceneMaterial& material = scene.materials.at(static_cast<size_t>(object.material));
+    for (const FrameObject& object : frame.objects) {
         auto data = std::make_unique<DrawData>();
         data->api = &api;
-        data->uniforms = shadingUniforms(scene, object, lights, aspect);
+        data->uniforms = shadingUniforms(frame, object);
         const ShadingUniforms& u = data->uniforms;
 
         const Mesh& mesh = *object.mesh;
@@ -117,14 +97,13 @@ Image SoftwareRenderer::render(const Scene& scene, int width, int height) {
         DrawOptions options;
         options.interpolation = options_.interpolation;
         FragmentFunction fragment = nullptr;
-        const ShadingMode mode = material.model == ReflectionModel::Mirror ? ShadingMode::Phong : object.shading;
         auto vertexInput = [&](size_t i) {
             return VertexInput{mesh.positions[i], i < mesh.normals.size() ? mesh.normals[i] : glm::vec3(0, 1, 0)};
         };
-        switch (mode) {
+        switch (object.shading) {
             case ShadingMode::Flat: {
                 // The clip positions are the framework's; the colour, one per triangle, the module's.
-                const glm::mat4 toClip = viewProjection * object.modelMatrix;
+                const glm::mat4 toClip = viewProjection * object.model;
                 parallelFor(vertices.size(), [&](size_t i) {
                     vertices[i].clip = toClip * glm::vec4(mesh.positions[i], 1.0f);
                 });
@@ -148,9 +127,9 @@ Image SoftwareRenderer::render(const Scene& scene, int width, int height) {
                 fragment = gouraudFragment;
                 break;
             case ShadingMode::Phong:
-                if (material.model == ReflectionModel::Mirror) {
+                if (object.mirror) {
                     // The framework's vertex stage, as cg/surface.vert.
-                    const glm::mat4 model = object.modelMatrix;
+                    const glm::mat4 model = object.model;
                     parallelFor(vertices.size(), [&](size_t i) {
                         const glm::vec4 world = model * glm::vec4(mesh.positions[i], 1.0f);
                         vertices[i].clip = viewProjection * world;

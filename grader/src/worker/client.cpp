@@ -1,6 +1,7 @@
 #include "worker/client.h"
 
 #include "cg/error.h"
+#include "cg/gl/shader.h"
 #include "common/text.h"
 
 #include <cstdlib>
@@ -92,14 +93,7 @@ WorkerRun runWorker(nlohmann::json request, std::string&& payload, const RubricT
 }
 
 nlohmann::json shaderConfig(const GradeOptions& options) {
-    std::vector<std::string> names;
-    for (const std::string& file : options.config.studentFiles()) {
-        if (file.rfind("shaders/", 0) == 0) names.push_back(file.substr(8));
-    }
-    return {{"student_dirs", options.module.shaderDirs},
-            {"stub_dir", options.config.stubShaderDir()},
-            {"framework_dir", options.config.frameworkShaderDir()},
-            {"student_names", names}};
+    return cg::gl::shaderSearch(options.config, options.module);
 }
 
 // The submission's output, trimmed, for the report (it may be megabytes, and any bytes).
@@ -114,9 +108,9 @@ namespace {
 std::vector<std::string> openTodos(const Response& response, const RubricTest& test) {
     std::vector<std::string> found;
     const std::set<std::string> tasks(test.tasks.begin(), test.tasks.end());
-    for (const char* key : {"todos", "glsl_todos"}) {
-        if (!response.header.contains(key) || !response.header[key].is_array()) continue;
-        for (const nlohmann::json& todo : response.header[key]) {
+    // One list, C++ and GLSL hits alike (a GLSL hit names no function).
+    if (response.header.contains("todos") && response.header["todos"].is_array()) {
+        for (const nlohmann::json& todo : response.header["todos"]) {
             const std::string tag = todo.value("tag", "");
             if (!tasks.count(tag)) continue;
             std::string where = displayPath(todo.value("file", "?")) + ":" + std::to_string(todo.value("line", 0));

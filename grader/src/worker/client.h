@@ -64,7 +64,8 @@ bool explainBrokenRun(const WorkerRun& run, const RubricTest& test, const GradeO
 void markNotImplemented(const Response& response, const RubricTest& test, TestResult& result,
                         bool evenIfPassed = false);
 
-// Where the worker finds the shaders of the module under test.
+// Where the worker finds the shaders of the module under test: the one search list
+// (cg::gl::ShaderSearch) as the request carries it.
 nlohmann::json shaderConfig(const GradeOptions& options);
 // What the submission printed, as valid UTF-8, cut to kMaxOutputBytes (text.h) with a
 // note of how much more it printed.

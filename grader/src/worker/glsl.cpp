@@ -58,7 +58,7 @@ void main() {
 }
 
 std::vector<float> evaluateGlsl(const Probe& probe, const float* inputs, size_t count,
-                                const gl::ShaderLibrary& library, std::vector<gl::GlslTodo>& todos) {
+                                const gl::ShaderLibrary& library, std::vector<TodoHit>& todos) {
     if (probe.glslStage != GlslStage::Function) return evaluateGlslStage(probe, inputs, count, library, todos);
     const size_t floats = count * static_cast<size_t>(probe.inputWidth());
     if (count == 0) return {};

@@ -14,6 +14,6 @@ std::string glslProbeSource(const Probe& probe);
 // Needs a current GL context. Throws gl::ShaderError when the shaders do not compile;
 // `todos` receives the CG_TODO markers of the student files involved.
 std::vector<float> evaluateGlsl(const Probe& probe, const float* inputs, size_t count,
-                                const gl::ShaderLibrary& library, std::vector<gl::GlslTodo>& todos);
+                                const gl::ShaderLibrary& library, std::vector<TodoHit>& todos);
 
 }  // namespace cg::grader

@@ -305,7 +305,7 @@ GLuint compileStage(const gl::ShaderSource& vs, const gl::ShaderSource& fs, cons
 }
 
 std::vector<float> runStage(const Probe& probe, const float* inputs, size_t count, const gl::ShaderLibrary& library,
-                            std::vector<gl::GlslTodo>& todos) {
+                            std::vector<TodoHit>& todos) {
     int captured = 0;
     for (const GlslOutput& o : probe.glslOutputs) captured += o.width;
     if (probe.glslStage == GlslStage::Vertex && captured != probe.outputWidth) {
@@ -346,7 +346,7 @@ std::vector<float> runStage(const Probe& probe, const float* inputs, size_t coun
 }  // namespace
 
 std::vector<float> evaluateGlslStage(const Probe& probe, const float* inputs, size_t count,
-                                     const gl::ShaderLibrary& library, std::vector<gl::GlslTodo>& todos) {
+                                     const gl::ShaderLibrary& library, std::vector<TodoHit>& todos) {
     if (count == 0) return {};
     std::vector<float> out = runStage(probe, inputs, count, library, todos);
     if (probe.glslAnswer) {

@@ -52,6 +52,6 @@ std::string glslStageFragmentSource(const Probe& probe);
 // Needs a current GL context; like evaluateGlsl (worker/glsl.h), for a probe whose
 // glslStage is not Function. `inputs` are in the probe's own layout.
 std::vector<float> evaluateGlslStage(const Probe& probe, const float* inputs, size_t count,
-                                     const gl::ShaderLibrary& library, std::vector<gl::GlslTodo>& todos);
+                                     const gl::ShaderLibrary& library, std::vector<TodoHit>& todos);
 
 }  // namespace cg::grader

@@ -6,8 +6,7 @@
 // stdin: the request (JSON). fd 3: the response (grader/src/worker/protocol.h).
 #include "cg/course.h"
 #include "cg/gl/context.h"
-#include "cg/gl/renderer.h"
-#include "cg/raster/pipeline.h"
+#include "cg/render.h"
 #include "cg/scene.h"
 #include "probes/probes.h"
 #include "worker/protocol.h"
@@ -18,7 +17,6 @@
 #include <cstdio>
 #include <cstring>
 #include <fcntl.h>
-#include <set>
 #include <ucontext.h>
 #include <unistd.h>
 
@@ -112,25 +110,11 @@ void respond(const nlohmann::json& header, const std::string& payload = "") {
     }
 }
 
-nlohmann::json todoJson(const cg::CourseModule& module) {
+// The CG_TODOs reached, C++ and GLSL in one list (a GLSL hit's function is empty).
+nlohmann::json todoJson(const std::vector<cg::TodoHit>& hits) {
     nlohmann::json list = nlohmann::json::array();
-    for (const cg::TodoHit& hit : module.todos()) {
+    for (const cg::TodoHit& hit : hits) {
         list.push_back({{"tag", hit.tag}, {"file", hit.file}, {"line", hit.line}, {"function", hit.function}});
-    }
-    return list;
-}
-
-cg::gl::ShaderLibrary shaderLibrary(const nlohmann::json& shaders) {
-    return cg::gl::ShaderLibrary(shaders.at("student_dirs").get<std::vector<std::string>>(),
-                                 shaders.at("stub_dir").get<std::string>(),
-                                 shaders.at("framework_dir").get<std::string>(),
-                                 shaders.at("student_names").get<std::set<std::string>>());
-}
-
-nlohmann::json glslTodoJson(const std::vector<cg::gl::GlslTodo>& todos) {
-    nlohmann::json list = nlohmann::json::array();
-    for (const cg::gl::GlslTodo& todo : todos) {
-        list.push_back({{"tag", todo.tag}, {"file", todo.file}, {"line", todo.line}});
     }
     return list;
 }
@@ -156,6 +140,7 @@ int runNumeric(const nlohmann::json& request, const std::vector<float>& payload,
 
     std::string out;
     nlohmann::json header = {{"status", "ok"}};
+    std::vector<cg::TodoHit> glslTodos;
     if (language == "glsl") {
         gStage = "creating the GL context";
         std::unique_ptr<cg::gl::OffscreenContext> context;
@@ -165,22 +150,20 @@ int runNumeric(const nlohmann::json& request, const std::vector<float>& payload,
             respond({{"status", "skipped"}, {"message", std::string("no headless GL on this machine: ") + e.what()}});
             return 0;
         }
-        const cg::gl::ShaderLibrary library = shaderLibrary(request.at("shaders"));
-        std::vector<cg::gl::GlslTodo> todos;
+        const cg::gl::ShaderLibrary library(request.at("shaders").get<cg::gl::ShaderSearch>());
         for (size_t b = 0; b < jobs.size(); ++b) {
             gBatch = static_cast<std::sig_atomic_t>(b);
             gStage = "evaluating the GLSL";
             std::vector<float> values;
             try {
-                values = cg::grader::evaluateGlsl(*jobs[b].probe, jobs[b].inputs, jobs[b].count, library, todos);
+                values = cg::grader::evaluateGlsl(*jobs[b].probe, jobs[b].inputs, jobs[b].count, library, glslTodos);
             } catch (const cg::gl::ShaderError& e) {
                 respond({{"status", "failed"}, {"summary", "the shaders do not compile or link"},
-                         {"message", e.what()}, {"glsl_todos", glslTodoJson(todos)}});
+                         {"message", e.what()}, {"todos", todoJson(glslTodos)}});
                 return 0;
             }
             out.append(reinterpret_cast<const char*>(values.data()), values.size() * sizeof(float));
         }
-        header["glsl_todos"] = glslTodoJson(todos);
         header["renderer"] = context->description();
     } else {
         gStage = "evaluating";
@@ -200,56 +183,49 @@ int runNumeric(const nlohmann::json& request, const std::vector<float>& payload,
     gBatch = -1;
     gIndex = -1;
     gStage = "reporting";
-    header["todos"] = todoJson(module);
+    std::vector<cg::TodoHit> todos = module.todos();
+    todos.insert(todos.end(), glslTodos.begin(), glslTodos.end());
+    header["todos"] = todoJson(todos);
     respond(header, out);
     return 0;
 }
 
-// A rendered image back to the parent, with what the run reached of the student's TODOs.
-int respondImage(const cg::Image& image, const std::string& renderer, const cg::CourseModule& module,
-                 const nlohmann::json& glslTodos) {
+void setStage(const char* stage) { gStage = stage; }
+
+// A scene rendered on the path the request names, sent back as raw floats with the
+// CG_TODOs the run reached.
+int runImage(const nlohmann::json& request, const cg::CourseModule& module) {
+    cg::RenderSettings settings;
+    settings.path = request.value("path", "gl") == "software" ? cg::RenderPath::Software : cg::RenderPath::GL;
+    settings.onStage = setStage;
+    if (settings.path == cg::RenderPath::GL) {
+        settings.backend = cg::gl::parseBackend(request.value("backend", "auto"));
+        settings.shaders = request.at("shaders").get<cg::gl::ShaderSearch>();
+    }
+    gStage = "loading the scene";
+    const cg::Scene scene = cg::loadScene(request.at("scene").get<std::string>());
+    cg::RenderResult result;
+    try {
+        result = cg::renderScene(scene, module, settings);
+    } catch (const cg::gl::NoHeadlessGL& e) {
+        respond({{"status", "skipped"}, {"message", std::string("no headless GL on this machine: ") + e.what()}});
+        return 0;
+    } catch (const cg::gl::ShaderError& e) {
+        respond({{"status", "failed"}, {"summary", "the shaders do not compile or link"}, {"message", e.what()},
+                 {"todos", todoJson(module.todos())}});
+        return 0;
+    }
     gStage = "reporting";
+    const cg::Image& image = result.image;
     std::string payload(image.pixels.size() * sizeof(glm::vec3), '\0');
     std::memcpy(payload.data(), image.pixels.data(), payload.size());
     respond({{"status", "ok"},
              {"width", image.width},
              {"height", image.height},
-             {"renderer", renderer},
-             {"todos", todoJson(module)},
-             {"glsl_todos", glslTodos}},
+             {"renderer", result.device},
+             {"todos", todoJson(result.todos)}},
             payload);
     return 0;
-}
-
-int runImage(const nlohmann::json& request, const cg::CourseModule& module) {
-    if (request.value("path", "gl") == "software") {
-        gStage = "loading the scene";
-        const cg::Scene scene = cg::loadScene(request.at("scene").get<std::string>());
-        gStage = "rendering (software)";
-        cg::raster::SoftwareRenderer renderer(module);
-        return respondImage(renderer.render(scene), "software rasterizer", module, nlohmann::json::array());
-    }
-    gStage = "creating the GL context";
-    std::unique_ptr<cg::gl::OffscreenContext> context;
-    try {
-        context = cg::gl::OffscreenContext::create(cg::gl::parseBackend(request.value("backend", "auto")));
-    } catch (const cg::gl::NoHeadlessGL& e) {
-        respond({{"status", "skipped"}, {"message", std::string("no headless GL on this machine: ") + e.what()}});
-        return 0;
-    }
-    gStage = "loading the scene";
-    const cg::Scene scene = cg::loadScene(request.at("scene").get<std::string>());
-    cg::gl::SceneRenderer renderer(shaderLibrary(request.at("shaders")));
-    gStage = "rendering";
-    cg::Image image;
-    try {
-        image = renderer.render(scene);
-    } catch (const cg::gl::ShaderError& e) {
-        respond({{"status", "failed"}, {"summary", "the shaders do not compile or link"}, {"message", e.what()},
-                 {"todos", todoJson(module)}});
-        return 0;
-    }
-    return respondImage(image, context->description(), module, glslTodoJson(renderer.todos()));
 }
 
 }  // namespace

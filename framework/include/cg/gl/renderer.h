@@ -1,7 +1,8 @@
 #pragma once
-// Draws a Scene with OpenGL 3.3 core. Each object's program is chosen by its
-// reflection model and shading mode and specialised for the scene's lights
+// Draws a Frame (cg/frame.h) with OpenGL 3.3 core. Each object's program is chosen by
+// its reflection model and shading mode and specialised for the frame's lights
 // (framework/shaders/cg/README.md documents what the shaders are fed).
+#include "cg/frame.h"
 #include "cg/gl/shader.h"
 #include "cg/image.h"
 #include "cg/scene.h"
@@ -47,23 +48,25 @@ public:
     SceneRenderer(const SceneRenderer&) = delete;
     SceneRenderer& operator=(const SceneRenderer&) = delete;
 
-    // Renders at the scene's image size into an offscreen framebuffer and reads it
-    // back. Needs a current context. Throws ShaderError for a shader that does not
-    // compile, cg::Error for what the GL path cannot draw.
-    Image render(const Scene& scene);
+    // Renders the frame at its size into an offscreen framebuffer and reads it back.
+    // Needs a current context. Throws ShaderError for a shader that does not compile,
+    // cg::Error for what the GL path cannot draw.
+    Image render(const Frame& frame);
+    // The frame of the scene at its own image size.
+    Image render(const Scene& scene) { return render(makeFrame(scene)); }
 
     // Draws into the bound framebuffer with the current viewport (for the viewer).
-    void draw(const Scene& scene, float aspect);
+    void draw(const Frame& frame);
 
     // The CG_TODOs in the student shaders of the programs used so far.
-    std::vector<GlslTodo> todos() const;
+    std::vector<TodoHit> todos() const;
     // Forgets every compiled program (a shader file changed on disk).
     void reloadShaders();
 
 private:
     struct Program;
     struct GpuMesh;
-    const Program& program(const Scene& scene, const SceneObject& object);
+    const Program& program(const Frame& frame, const FrameObject& object);
     const GpuMesh& mesh(const std::shared_ptr<const Mesh>& mesh, bool perTriangle);
 
     ShaderLibrary library_;

@@ -6,8 +6,10 @@
 // file and resolves in the implementation's shader folders (falling back to the
 // stub in assignments/shaders); every other name resolves in framework/shaders, so a
 // submission cannot replace the framework's own shaders.
+#include "cg/course.h"
 #include "cg/error.h"
 
+#include <nlohmann/json_fwd.hpp>
 #include <set>
 #include <string>
 #include <vector>
@@ -19,12 +21,29 @@ struct ModuleInfo;
 
 namespace cg::gl {
 
-// A CG_TODO(tag) still present in a student's shader file.
-struct GlslTodo {
-    std::string tag;
-    std::string file;
-    int line = 0;
+// Where shader names resolve: a student's file (one of studentNames) in the first of
+// studentDirs that has it, else its stub in stubDir; every other name in frameworkDir.
+// One value, made in one place (shaderSearch below), that also travels to the grader's
+// worker inside its request (to_json / from_json).
+struct ShaderSearch {
+    std::vector<std::string> studentDirs;
+    std::string stubDir;
+    std::string frameworkDir;
+    std::set<std::string> studentNames;  // relative to shaders/, e.g. "brdf.glsl"
+
+    // Every folder a file may come from, in the order searched (for a watch on them).
+    std::vector<std::string> folders() const;
 };
+
+// The search of a course module of this build: its shader folders, the stubs, the
+// framework. `firstDir`, when not empty, is searched before the module's folders
+// (cg-render and cg-view --shader-dir).
+ShaderSearch shaderSearch(const RuntimeConfig& config, const ModuleInfo& module, const std::string& firstDir = "");
+
+// The JSON of the worker request's "shaders" (keys student_dirs, stub_dir,
+// framework_dir, student_names); nlohmann::json finds these by argument lookup.
+void to_json(nlohmann::json& out, const ShaderSearch& search);
+void from_json(const nlohmann::json& in, ShaderSearch& search);
 
 // One GLSL source, every #include resolved and inlined, with a table that says which
 // file and line each line of `text` came from.
@@ -53,7 +72,7 @@ struct ShaderSource {
     std::vector<bool> studentFiles;    // whether files[i] is a student's file
     std::vector<Inclusion> includedFrom;
     std::vector<Origin> lines;         // lines[k]: line k + 1 of text
-    std::vector<GlslTodo> todos;
+    std::vector<TodoHit> todos;  // the CG_TODOs in its student files (function empty)
 
     // Rewrites a driver log ("0:12(5): error: ..." from Mesa, "0(12) : error ..." from
     // others) as "path/to/file.glsl:12:5: error: ...", the file and line found from the
@@ -73,12 +92,10 @@ public:
 
 class ShaderLibrary {
 public:
-    ShaderLibrary(std::vector<std::string> studentDirs, std::string stubDir, std::string frameworkDir,
-                  std::set<std::string> studentNames);
-    // For a course module of this build: its shader folders, the stubs, the framework.
-    static ShaderLibrary forModule(const RuntimeConfig& config, const ModuleInfo& module);
+    explicit ShaderLibrary(ShaderSearch search);
 
-    bool isStudentFile(const std::string& name) const { return studentNames_.count(name) > 0; }
+    const ShaderSearch& search() const { return search_; }
+    bool isStudentFile(const std::string& name) const { return search_.studentNames.count(name) > 0; }
     // The file a name stands for; throws cg::Error when there is none.
     std::string resolve(const std::string& name) const;
 
@@ -92,10 +109,7 @@ public:
                               const std::string& prologue = "") const;
 
 private:
-    std::vector<std::string> studentDirs_;
-    std::string stubDir_;
-    std::string frameworkDir_;
-    std::set<std::string> studentNames_;
+    ShaderSearch search_;
 };
 
 // Compiles and links a program (needs a current GL context); throws ShaderError with

@@ -1,7 +1,7 @@
 #pragma once
-// The software path: a Scene drawn by the rasterizer with a course module's shading
-// stages (assignments/include/cg/shading.h), the way the GL path draws it with the
-// module's shaders. Per object, the stages of its shading mode run where a GPU runs
+// The software path: a Frame (cg/frame.h, the scene as a draw needs it) drawn by the
+// rasterizer with a course module's shading stages (assignments/include/cg/shading.h),
+// the way the GL path draws the same Frame with the module's shaders. Per object, the stages of its shading mode run where a GPU runs
 // them:
 //
 //   flat     flatColour(u, p0, p1, p2) once per triangle; fragments take that colour
@@ -14,6 +14,7 @@
 // The routine is chosen per object, outside the pixel loop, and the rasterizer
 // interpolates only the attributes the mode uses (a scene pays only for what it uses).
 #include "cg/course.h"
+#include "cg/frame.h"
 #include "cg/image.h"
 #include "cg/raster/rasterizer.h"
 #include "cg/scene.h"
@@ -22,18 +23,9 @@
 
 namespace cg::raster {
 
-// A scene's lights as the shading stages take them (directional lights as L, towards
-// the light).
-struct SceneLights {
-    std::vector<PointLight> points;
-    std::vector<DirectionalLight> directionals;
-};
-SceneLights sceneLights(const Scene& scene);
-
-// The uniforms of one object's draw at the given aspect ratio; the light arrays point
-// into `lights`, which must outlive them.
-ShadingUniforms shadingUniforms(const Scene& scene, const SceneObject& object, const SceneLights& lights,
-                                float aspect);
+// The uniforms of one object's draw; the light arrays point into `frame`, which must
+// outlive them.
+ShadingUniforms shadingUniforms(const Frame& frame, const FrameObject& object);
 
 struct PipelineOptions {
     Interpolation interpolation = Interpolation::Perspective;  // Affine: for teaching
@@ -44,10 +36,10 @@ class SoftwareRenderer {
 public:
     explicit SoftwareRenderer(const CourseModule& module, PipelineOptions options = {});
 
-    // Renders at the scene's image size.
-    Image render(const Scene& scene);
-    // Renders at another size (the camera's aspect follows).
-    Image render(const Scene& scene, int width, int height);
+    // Renders a frame at its size.
+    Image render(const Frame& frame);
+    // The frame of the scene at its own image size.
+    Image render(const Scene& scene) { return render(makeFrame(scene)); }
 
     const Statistics& statistics() const { return rasterizer_.statistics(); }
 

@@ -30,9 +30,9 @@ set_property(GLOBAL PROPERTY CG_COURSE_MODULES "")
 # of submissions (grader/src/submission/build_main.cpp) link these same objects.
 function(_cg_add_glue name)
   add_library(${name} OBJECT
-    "${CMAKE_SOURCE_DIR}/framework/course/dispatch.cpp"
-    "${CMAKE_SOURCE_DIR}/framework/course/export.cpp"
-    "${CMAKE_SOURCE_DIR}/framework/course/todo.cpp")
+    "${CMAKE_SOURCE_DIR}/framework/module_glue/dispatch.cpp"
+    "${CMAKE_SOURCE_DIR}/framework/module_glue/export.cpp"
+    "${CMAKE_SOURCE_DIR}/framework/module_glue/todo.cpp")
   target_link_libraries(${name} PRIVATE cg_contract)
   target_include_directories(${name} PRIVATE "${CMAKE_SOURCE_DIR}/framework/include")
   set_target_properties(${name} PROPERTIES

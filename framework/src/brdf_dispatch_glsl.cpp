@@ -70,7 +70,7 @@ std::string dispatchText() {
            "// Phong model does; the others carry their own. The framework #defines CG_MODEL per\n"
            "// material, so only that model is compiled in; the uber-shader (CG_DYNAMIC, for\n"
            "// comparison) carries all of them and switches on uReflectionModel.\n"
-           "// framework/course/dispatch.cpp is the same in C++.\n"
+           "// framework/module_glue/dispatch.cpp is the same in C++.\n"
            "#include \"brdf.glsl\"\n\n";
     for (const GlslRow& row : branches) {
         out << "#define " << macroName(row.enumerator) << ' ' << row.number << '\n';

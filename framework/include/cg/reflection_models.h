@@ -2,7 +2,7 @@
 // The one list of the reflection models a material can name. What names or calls a model
 // is made from it:
 //   - the scene-file names (toString, parseReflectionModel: src/scene.cpp);
-//   - evaluateBrdf in C++, compiled into every course module (course/dispatch.cpp);
+//   - evaluateBrdf in C++, compiled into every course module (module_glue/dispatch.cpp);
 //   - evaluateBrdf in GLSL, shaders/cg/brdf_dispatch.glsl, both its CG_MODEL branches and
 //     its uReflectionModel (uber-shader) branches: the build writes it from this list
 //     (src/brdf_dispatch_glsl.cpp) and a test fails when the checked-in copy differs;
@@ -11,7 +11,7 @@
 //
 // The enum itself is the student contract's (assignments/include/cg/shading.h), and the
 // contract includes nothing of the framework, so it cannot be made from this list; the
-// static_asserts below and the switch in course/dispatch.cpp (a missing case is a
+// static_asserts below and the switch in module_glue/dispatch.cpp (a missing case is a
 // -Wswitch warning) hold the two in step.
 //
 // Adding a model: its enumerator in shading.h (before Mirror), its row here, its function

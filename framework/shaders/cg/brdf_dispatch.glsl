@@ -7,7 +7,7 @@
 // Phong model does; the others carry their own. The framework #defines CG_MODEL per
 // material, so only that model is compiled in; the uber-shader (CG_DYNAMIC, for
 // comparison) carries all of them and switches on uReflectionModel.
-// framework/course/dispatch.cpp is the same in C++.
+// framework/module_glue/dispatch.cpp is the same in C++.
 #include "brdf.glsl"
 
 #define CG_MODEL_LAMBERT 0

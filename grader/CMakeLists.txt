@@ -16,6 +16,9 @@ add_library(cg_grader STATIC
   src/probes/probes.cpp
   src/probes/probes_a1.cpp
   src/probes/probes_a2.cpp
+  src/probes/probes_a2_lobes.cpp
+  src/probes/probes_a2_microfacet.cpp
+  src/probes/probes_a2_fresnel.cpp
   src/probes/probes_a3.cpp
   src/probes/probes_a3_glsl.cpp
   src/probes/albedo.cpp

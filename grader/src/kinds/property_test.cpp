@@ -34,33 +34,22 @@ bool isBrdf(const Probe& p) {
 }
 bool isWard(const Probe& p) { return p.function == "ward"; }
 
-// A BRDF's input: the material, then n, (t for Ward,) l, v.
+// A BRDF's input (probes.h), with a tangent for Ward.
 ProbeInput brdfInput(const Probe& probe, const Material& m, glm::vec3 n, glm::vec3 l, glm::vec3 v,
                      std::string label = "") {
-    ProbeInput in;
-    appendMaterial(m, in.values);
-    std::vector<glm::vec3> dirs = {n, l, v};
+    BrdfInput x{m, n, l, v};
     if (isWard(probe)) {
         // A tangent perpendicular to n (any, for a zero normal).
         glm::vec3 t = std::fabs(n.x) < 0.9f ? glm::cross(n, glm::vec3(1, 0, 0)) : glm::cross(n, glm::vec3(0, 1, 0));
-        t = glm::length(t) > 0.0f ? glm::normalize(t) : glm::vec3(1, 0, 0);
-        dirs = {n, t, l, v};
+        x.t = glm::length(t) > 0.0f ? glm::normalize(t) : glm::vec3(1, 0, 0);
     }
-    for (glm::vec3 d : dirs) in.values.insert(in.values.end(), {d.x, d.y, d.z});
-    in.label = std::move(label);
-    return in;
+    return packBrdf(x, std::move(label));
 }
 
 Material material(float ks, float kd) {
-    Material m;
-    m.ka = glm::vec3(0.1f);
+    Material m = baseMaterial();
     m.kd = glm::vec3(kd);
     m.ks = glm::vec3(ks);
-    m.shininess = 20.0f;
-    m.roughness = 0.3f;
-    m.eta = glm::vec3(1.5f);
-    m.k = glm::vec3(0.0f);
-    m.alpha = glm::vec2(0.2f, 0.3f);
     return m;
 }
 
@@ -233,11 +222,8 @@ Batch randomAbove(const Probe& probe, int count, uint64_t seed) {
     b.probe = &probe;
     Rng rng(seed);
     for (ProbeInput& in : probe.random(rng, count * 2)) {
-        const float* d = in.values.data() + kMaterialWidth;
-        const glm::vec3 n(d[0], d[1], d[2]);
-        const float* lv = d + (isWard(probe) ? 6 : 3);
-        const glm::vec3 l(lv[0], lv[1], lv[2]), v(lv[3], lv[4], lv[5]);
-        if (glm::dot(n, l) > 0.01f && glm::dot(n, v) > 0.01f) b.add(in);
+        const BrdfInput x = unpackBrdf(in.values.data(), isWard(probe));
+        if (glm::dot(x.n, x.l) > 0.01f && glm::dot(x.n, x.v) > 0.01f) b.add(in);
         if (static_cast<int>(b.count()) == count) break;
     }
     return b;
@@ -249,16 +235,11 @@ Batch transformed(const Batch& source, const std::function<void(glm::vec3 n, glm
     Batch out = source;
     Rng rng(seed);
     const size_t width = static_cast<size_t>(source.probe->inputWidth());
-    const size_t lOffset = kMaterialWidth + (isWard(*source.probe) ? 6 : 3);
     for (size_t i = 0; i < out.count(); ++i) {
         float* in = out.inputs.data() + i * width;
-        const glm::vec3 n(in[kMaterialWidth], in[kMaterialWidth + 1], in[kMaterialWidth + 2]);
-        glm::vec3 l(in[lOffset], in[lOffset + 1], in[lOffset + 2]), v(in[lOffset + 3], in[lOffset + 4], in[lOffset + 5]);
-        change(n, l, v, rng);
-        for (int k = 0; k < 3; ++k) {
-            in[lOffset + static_cast<size_t>(k)] = l[k];
-            in[lOffset + 3 + static_cast<size_t>(k)] = v[k];
-        }
+        BrdfInput x = unpackBrdf(in, isWard(*source.probe));
+        change(x.n, x.l, x.v, rng);
+        storeBrdf(x, in);
     }
     return out;
 }

@@ -2,7 +2,10 @@
 
 #include "cg/error.h"
 
+#include <algorithm>
 #include <cstdio>
+#include <mutex>
+#include <set>
 
 namespace cg::grader {
 
@@ -44,14 +47,35 @@ std::string Probe::describeOutput(const float* out) const {
     return text;
 }
 
-std::vector<Field> materialFields(std::initializer_list<const char*> shown) {
-    std::vector<Field> fields = {{"m.ka", 3},        {"m.kd", 3},        {"m.ks", 3}, {"m.shininess", 1},
-                                 {"m.roughness", 1}, {"m.eta", 3},       {"m.k", 3},  {"m.alpha", 2}};
+const char* lastingName(const std::string& name) {
+    static std::mutex mutex;
+    static std::set<std::string> names;  // a set's elements stay where they are
+    const std::lock_guard<std::mutex> lock(mutex);
+    return names.insert(name).first->c_str();
+}
+
+std::vector<Field> materialFields(std::initializer_list<const char*> shown, const std::string& prefix) {
+    std::vector<Field> fields = {{"ka", 3},        {"kd", 3},  {"ks", 3}, {"shininess", 1},
+                                 {"roughness", 1}, {"eta", 3}, {"k", 3},  {"alpha", 2}};
     for (Field& f : fields) {
-        f.shown = false;
-        for (const char* name : shown) f.shown = f.shown || std::string(f.name) == std::string("m.") + name;
+        bool printed = false;
+        for (const char* name : shown) printed = printed || std::string(f.name) == name;
+        f = {lastingName(prefix + f.name), f.width, printed};
     }
     return fields;
+}
+
+Material baseMaterial() {
+    Material m;
+    m.ka = glm::vec3(0.1f);
+    m.kd = glm::vec3(0.5f, 0.4f, 0.3f);
+    m.ks = glm::vec3(0.6f, 0.5f, 0.4f);
+    m.shininess = 20.0f;
+    m.roughness = 0.3f;
+    m.eta = glm::vec3(1.5f);
+    m.k = glm::vec3(0.0f);
+    m.alpha = glm::vec2(0.2f, 0.3f);
+    return m;
 }
 
 Material materialAt(const float* in) {
@@ -70,6 +94,36 @@ Material materialAt(const float* in) {
 void appendMaterial(const Material& m, std::vector<float>& out) {
     out.insert(out.end(), {m.ka.x, m.ka.y, m.ka.z, m.kd.x, m.kd.y, m.kd.z, m.ks.x, m.ks.y, m.ks.z, m.shininess,
                            m.roughness, m.eta.x, m.eta.y, m.eta.z, m.k.x, m.k.y, m.k.z, m.alpha.x, m.alpha.y});
+}
+
+BrdfInput unpackBrdf(const float* in, bool withTangent) {
+    BrdfInput x;
+    x.m = materialAt(in);
+    const float* d = in + kMaterialWidth;
+    x.n = vec(d);
+    if (withTangent) {
+        x.t = vec(d + 3);
+        d += 3;
+    }
+    x.l = vec(d + 3);
+    x.v = vec(d + 6);
+    return x;
+}
+
+ProbeInput packBrdf(const BrdfInput& x, std::string label) {
+    ProbeInput in;
+    appendMaterial(x.m, in.values);
+    std::vector<glm::vec3> directions = {x.n};
+    if (x.t) directions.push_back(*x.t);
+    directions.insert(directions.end(), {x.l, x.v});
+    for (glm::vec3 d : directions) in.values.insert(in.values.end(), {d.x, d.y, d.z});
+    in.label = std::move(label);
+    return in;
+}
+
+void storeBrdf(const BrdfInput& x, float* out) {
+    const std::vector<float> values = packBrdf(x).values;
+    std::copy(values.begin(), values.end(), out);
 }
 
 const std::vector<Probe>& allProbes() {

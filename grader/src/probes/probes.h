@@ -8,6 +8,9 @@
 #include "cg/course_api.h"
 #include "probes/rng.h"
 
+#include <functional>
+#include <glm/glm.hpp>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -25,10 +28,12 @@ struct ProbeInput {
 };
 
 // A common mistake: `candidate` computes what a function with that mistake returns.
-// When most failing inputs match it, the grader prints `hint`.
+// When most failing inputs match it, the grader prints `hint`. A std::function, so that
+// one helper can wrap each suspect's formula in the reading of its input and the
+// writing of its answer (probes_a2.h).
 struct Suspect {
     const char* hint;
-    void (*candidate)(const float* in, float* out);
+    std::function<void(const float* in, float* out)> candidate;
 };
 
 // How a GLSL twin is run: a function of its arguments alone (A1, A2); or one that also
@@ -121,12 +126,43 @@ std::vector<Probe> assignment3Probes();
 // are left as they are.
 void describeA3GlslTwin(Probe& probe);
 
-// A Material as probe inputs: the fields of cg::Material in order (19 floats), of which
-// those named in `shown` are printed.
+// A Material as probe inputs: the fields of cg::Material in order (19 floats), named
+// `prefix` + member ("m.kd" for a BRDF's argument m, "u.material.kd" in assignment 3's
+// uniforms), of which the members named in `shown` ("kd") are printed.
 inline constexpr int kMaterialWidth = 19;
-std::vector<Field> materialFields(std::initializer_list<const char*> shown);
+std::vector<Field> materialFields(std::initializer_list<const char*> shown, const std::string& prefix = "m.");
 Material materialAt(const float* in);
 void appendMaterial(const Material& m, std::vector<float>& out);
+// A material with every parameter at a middle value, where the extreme cases and the
+// property tests start.
+Material baseMaterial();
+// A name made at run time that lives as long as the program: Field and GlslField hold
+// plain pointers, and the probes are built once.
+const char* lastingName(const std::string& name);
+
+// Three floats of a probe's input as a vector; a vector into three floats of an answer.
+inline glm::vec3 vec(const float* p) { return glm::vec3(p[0], p[1], p[2]); }
+inline void put(float* out, glm::vec3 v) {
+    out[0] = v.x;
+    out[1] = v.y;
+    out[2] = v.z;
+}
+
+// The input record of a BRDF (assignments/include/cg/brdf.h), one layout for the probes
+// and the property tests: the Material (kMaterialWidth floats), then the directions in
+// the contract's argument order, three floats each: n, l, v; Ward's model also takes its
+// tangent t, which stands after n.
+struct BrdfInput {
+    Material m;
+    glm::vec3 n{0.0f}, l{0.0f}, v{0.0f};
+    std::optional<glm::vec3> t;  // Ward's tangent; the other BRDFs take none
+};
+// Reads a record; `withTangent` for Ward's.
+BrdfInput unpackBrdf(const float* in, bool withTangent = false);
+// The record's floats, in the layout above.
+ProbeInput packBrdf(const BrdfInput& x, std::string label = "");
+// Writes the record over the one at `out` (the same layout, so the same width).
+void storeBrdf(const BrdfInput& x, float* out);
 
 // "(0.1, 0.2, 0.97)" with enough digits to tell float values apart.
 std::string formatVector(const float* values, int width);

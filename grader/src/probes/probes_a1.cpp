@@ -7,12 +7,6 @@ namespace cg::grader {
 
 namespace {
 
-glm::vec3 vec(const float* p) { return glm::vec3(p[0], p[1], p[2]); }
-void put(float* out, glm::vec3 v) {
-    out[0] = v.x;
-    out[1] = v.y;
-    out[2] = v.z;
-}
 ProbeInput input(std::initializer_list<glm::vec3> parts, std::string label = "") {
     ProbeInput in;
     for (const glm::vec3& p : parts) in.values.insert(in.values.end(), {p.x, p.y, p.z});

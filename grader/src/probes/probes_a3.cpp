@@ -8,7 +8,7 @@
 // their Lambertian part, as evaluateBrdf gives them). Cook-Torrance is left to the image
 // tests (A3.metals): what these tests check, the sum over the lights and the stages
 // around it, does not depend on the model.
-#include "probes/probes.h"
+#include "probes/probes_a3.h"
 #include "cg/math.h"
 
 #include <algorithm>
@@ -19,17 +19,7 @@ namespace cg::grader {
 
 namespace {
 
-constexpr int kPointLights = 2;
-constexpr int kDirectionalLights = 1;
-
-// --- the packed uniforms ------------------------------------------------------
-// Field order (stable: the GLSL twins and the references depend on it):
-//   u.model 16, u.normalMatrix 9, u.viewProjection 16 (column-major), u.eye 3,
-//   u.reflectionModel 1, u.material 19 (cg::Material in order), u.ambient 3,
-//   u.pointLightCount 1, u.pointLights[0..1] (position 3, intensity 3),
-//   u.directionalLightCount 1, u.directionalLights[0] (direction 3, irradiance 3);
-// then the function's own arguments.
-constexpr int kUniformWidth = 16 + 9 + 16 + 3 + 1 + kMaterialWidth + 3 + 1 + 6 * kPointLights + 1 + 6 * kDirectionalLights;
+// --- the packed uniforms (probes_a3.h) ------------------------------------------
 
 // What a probe prints of the uniforms: only what the function reads.
 struct Shown {
@@ -39,39 +29,17 @@ struct Shown {
 };
 
 std::vector<Field> uniformFields(Shown shown) {
-    std::vector<Field> fields = {
-        {"u.model", 16, shown.transform},
-        {"u.normalMatrix", 9, shown.transform},
-        {"u.viewProjection", 16, shown.clip},
-        {"u.eye", 3, shown.lighting},
-        {"u.reflectionModel", 1, shown.lighting},
-        {"u.material.ka", 3, shown.lighting},
-        {"u.material.kd", 3, shown.lighting},
-        {"u.material.ks", 3, shown.lighting},
-        {"u.material.shininess", 1, shown.lighting},
-        {"u.material.roughness", 1, false},
-        {"u.material.eta", 3, false},
-        {"u.material.k", 3, false},
-        {"u.material.alpha", 2, false},
-        {"u.ambient", 3, shown.lighting},
-        {"u.pointLightCount", 1, shown.lighting},
-        {"u.pointLights[0].position", 3, shown.lighting},
-        {"u.pointLights[0].intensity", 3, shown.lighting},
-        {"u.pointLights[1].position", 3, shown.lighting},
-        {"u.pointLights[1].intensity", 3, shown.lighting},
-        {"u.directionalLightCount", 1, shown.lighting},
-        {"u.directionalLights[0].direction", 3, shown.lighting},
-        {"u.directionalLights[0].irradiance", 3, shown.lighting},
-    };
+    std::vector<Field> fields;
+    for (const UniformField& u : uniformLayout()) {
+        const bool printed = u.part == UniformField::Transform ? shown.transform
+                             : u.part == UniformField::Clip    ? shown.clip
+                             : u.part == UniformField::Lighting ? shown.lighting
+                                                                : false;
+        fields.push_back({u.field.name, u.field.width, printed});
+    }
     return fields;
 }
 
-glm::vec3 vec(const float* p) { return glm::vec3(p[0], p[1], p[2]); }
-void put(float* out, glm::vec3 v) {
-    out[0] = v.x;
-    out[1] = v.y;
-    out[2] = v.z;
-}
 void put4(float* out, glm::vec4 v) {
     for (int i = 0; i < 4; ++i) out[i] = v[i];
 }
@@ -547,6 +515,47 @@ Probe shadingProbe(const char* function, const char* task, Shown shown, std::ini
 }
 
 }  // namespace
+
+const std::vector<UniformField>& uniformLayout() {
+    static const std::vector<UniformField> layout = [] {
+        using U = UniformField;
+        std::vector<U> rows = {
+            {{"u.model", 16}, {"uModel", "mat4"}, U::Transform},
+            {{"u.normalMatrix", 9}, {"uNormalMatrix", "mat3"}, U::Transform},
+            {{"u.viewProjection", 16}, {"uViewProjection", "mat4"}, U::Clip},
+            {{"u.eye", 3}, {"uCameraPosition", "vec3"}, U::Lighting},
+            {{"u.reflectionModel", 1}, {"uReflectionModel", "int"}, U::Lighting},
+        };
+        // cg::Material as everywhere (probes.h); the illumination reads ka, kd, ks and shininess.
+        const std::string prefix = "u.material.";
+        for (const Field& f : materialFields({"ka", "kd", "ks", "shininess"}, prefix)) {
+            const std::string glsl = "uMaterial." + std::string(f.name).substr(prefix.size());
+            const char* type = f.width == 1 ? "float" : f.width == 2 ? "vec2" : "vec3";
+            rows.push_back({{f.name, f.width}, {lastingName(glsl), type}, f.shown ? U::Lighting : U::Unread});
+        }
+        // A light array as cg/common.glsl declares it: two vec3 arrays, uPointLightPosition[i] and
+        // uPointLightIntensity[i] for the C++ u.pointLights[i].position and .intensity.
+        auto lights = [&rows](int count, const std::string& cpp, const char* first, const char* second,
+                              const std::string& glsl, const char* glslFirst, const char* glslSecond) {
+            for (int i = 0; i < count; ++i) {
+                const std::string at = "[" + std::to_string(i) + "]";
+                for (const auto& [member, glslArray] : {std::pair{first, glslFirst}, std::pair{second, glslSecond}}) {
+                    rows.push_back({{lastingName(cpp + at + "." + member), 3},
+                                    {lastingName(glsl + glslArray + at), "vec3"},
+                                    U::Lighting});
+                }
+            }
+        };
+        rows.push_back({{"u.ambient", 3}, {"uAmbient", "vec3"}, U::Lighting});
+        rows.push_back({{"u.pointLightCount", 1}, {"uPointLightCount", "int"}, U::Lighting});
+        lights(kPointLights, "u.pointLights", "position", "intensity", "uPointLight", "Position", "Intensity");
+        rows.push_back({{"u.directionalLightCount", 1}, {"uDirLightCount", "int"}, U::Lighting});
+        lights(kDirectionalLights, "u.directionalLights", "direction", "irradiance", "uDirLight", "Direction",
+               "Irradiance");
+        return rows;
+    }();
+    return layout;
+}
 
 std::vector<Probe> assignment3Probes() {
     std::vector<Probe> probes;

@@ -3,7 +3,7 @@
 // phong.vert and phong.frag through the stage harness (glsl_stage.h). Each C++ field
 // of the packed ShadingUniforms becomes the uniform of cg/common.glsl that carries it.
 #include "cg/error.h"
-#include "probes/probes.h"
+#include "probes/probes_a3.h"
 
 #include <cstring>
 #include <glm/glm.hpp>
@@ -12,67 +12,35 @@ namespace cg::grader {
 
 namespace {
 
-// The packed uniforms' width (probes_a3.cpp's layout: the uniforms first, then the
-// function's own arguments).
-constexpr int kUniformWidth = 87;
-
-struct Named {
-    const char* cpp;
-    GlslField glsl;
-};
-
-// Every field of the packed ShadingUniforms and the GLSL global it fills.
-const Named kUniforms[] = {
-    {"u.model", {"uModel", "mat4"}},
-    {"u.normalMatrix", {"uNormalMatrix", "mat3"}},
-    {"u.viewProjection", {"uViewProjection", "mat4"}},
-    {"u.eye", {"uCameraPosition", "vec3"}},
-    {"u.reflectionModel", {"uReflectionModel", "int"}},
-    {"u.material.ka", {"uMaterial.ka", "vec3"}},
-    {"u.material.kd", {"uMaterial.kd", "vec3"}},
-    {"u.material.ks", {"uMaterial.ks", "vec3"}},
-    {"u.material.shininess", {"uMaterial.shininess", "float"}},
-    {"u.material.roughness", {"uMaterial.roughness", "float"}},
-    {"u.material.eta", {"uMaterial.eta", "vec3"}},
-    {"u.material.k", {"uMaterial.k", "vec3"}},
-    {"u.material.alpha", {"uMaterial.alpha", "vec2"}},
-    {"u.ambient", {"uAmbient", "vec3"}},
-    {"u.pointLightCount", {"uPointLightCount", "int"}},
-    {"u.pointLights[0].position", {"uPointLightPosition[0]", "vec3"}},
-    {"u.pointLights[0].intensity", {"uPointLightIntensity[0]", "vec3"}},
-    {"u.pointLights[1].position", {"uPointLightPosition[1]", "vec3"}},
-    {"u.pointLights[1].intensity", {"uPointLightIntensity[1]", "vec3"}},
-    {"u.directionalLightCount", {"uDirLightCount", "int"}},
-    {"u.directionalLights[0].direction", {"uDirLightDirection[0]", "vec3"}},
-    {"u.directionalLights[0].irradiance", {"uDirLightIrradiance[0]", "vec3"}},
-};
-
-// The uniforms' GLSL fields, in the probe's order; throws when the probe's layout is
-// not the one above (a field added to probes_a3.cpp needs its GLSL name here).
-std::vector<GlslField> uniformFields(const Probe& probe) {
+// The uniforms' GLSL fields, in the probe's order (probes_a3.h's table); throws when the
+// probe's fields are not that layout.
+std::vector<GlslField> glslUniformFields(const Probe& probe) {
+    const std::vector<UniformField>& layout = uniformLayout();
     std::vector<GlslField> fields;
     int width = 0;
-    for (const Field& f : probe.fields) {
-        if (width >= kUniformWidth) break;
-        const Named* found = nullptr;
-        for (const Named& n : kUniforms) found = !found && std::strcmp(n.cpp, f.name) == 0 ? &n : found;
-        if (!found || found->glsl.width() != f.width) {
-            throw Error("probes_a3_glsl.cpp: " + probe.function + "'s field " + f.name + " has no GLSL uniform of its width");
+    for (size_t i = 0; i < probe.fields.size() && width < kUniformWidth; ++i) {
+        const Field& f = probe.fields[i];
+        const bool same = i < layout.size() && std::strcmp(layout[i].field.name, f.name) == 0 &&
+                          layout[i].field.width == f.width && layout[i].glsl.width() == f.width;
+        if (!same) {
+            throw Error("probes_a3_glsl.cpp: " + probe.function + "'s field " + f.name +
+                        " has no GLSL uniform of its width");
         }
-        fields.push_back(found->glsl);
+        fields.push_back(layout[i].glsl);
         width += f.width;
     }
-    if (width != kUniformWidth) throw Error("probes_a3_glsl.cpp: " + probe.function + "'s uniforms are not 87 floats");
+    if (width != kUniformWidth) {
+        throw Error("probes_a3_glsl.cpp: " + probe.function + "'s uniforms are not " + std::to_string(kUniformWidth) +
+                    " floats");
+    }
     return fields;
 }
-
-glm::vec3 at(const float* p) { return glm::vec3(p[0], p[1], p[2]); }
 
 // flat.vert reads its triangle as the framework feeds it (framework/src/gl/renderer.cpp):
 // a corner, the unit face normal (0 without area) and the centroid, each in object space.
 void flatAttributes(const float* in, float* out) {
     std::memcpy(out, in, kUniformWidth * sizeof(float));
-    const glm::vec3 p0 = at(in + kUniformWidth), p1 = at(in + kUniformWidth + 3), p2 = at(in + kUniformWidth + 6);
+    const glm::vec3 p0 = vec(in + kUniformWidth), p1 = vec(in + kUniformWidth + 3), p2 = vec(in + kUniformWidth + 6);
     const glm::vec3 c = glm::cross(p1 - p0, p2 - p0);
     const float length = glm::length(c);
     const glm::vec3 n = length > 0.0f ? c / length : glm::vec3(0.0f);
@@ -83,7 +51,7 @@ void flatAttributes(const float* in, float* out) {
 
 // phongVertex's output holds worldNormal's direction: the shader's vWorldNormal made unit.
 void unitWorldNormal(float* out) {
-    const glm::vec3 n = at(out + 7);
+    const glm::vec3 n = vec(out + 7);
     const float length = glm::length(n);
     const glm::vec3 unit = length > 0.0f ? n / length : glm::vec3(0.0f);
     out[7] = unit.x;
@@ -95,7 +63,7 @@ void setTwin(Probe& p, GlslStage stage, const char* file, const char* task, std:
     p.glslStage = stage;
     p.glslFile = file;
     p.glslTask = task;
-    p.glslFields = uniformFields(p);
+    p.glslFields = glslUniformFields(p);
     p.glslFields.insert(p.glslFields.end(), arguments.begin(), arguments.end());
 }
 

@@ -52,6 +52,10 @@ add_library(cg STATIC
   src/parallel.cpp
   src/raster/pipeline.cpp
   src/raster/rasterizer.cpp
+  src/raster/clip.cpp
+  src/raster/setup.cpp
+  src/raster/tiles.cpp
+  src/raster/shade.cpp
   src/runtime_config.cpp
   src/gl/context.cpp
   src/gl/context_osmesa.cpp

@@ -111,6 +111,7 @@ add_dependencies(test_grading cg-grade cg_course cg_course_stubs cg_course_solut
   cg_course_segfault_reflection cg_course_hostile_a1 cg_course_alt_correct)
 endif()
 cg_add_catch_test(test_raster)
+cg_add_catch_test(test_parallel)
 cg_add_catch_test(test_image_explain)
 target_link_libraries(test_image_explain PRIVATE cg_grader)
 

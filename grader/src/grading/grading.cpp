@@ -1,6 +1,7 @@
 #include "grading/grading.h"
 
 #include "cg/error.h"
+#include "cg/parallel.h"
 #include "kinds/image_explain.h"
 #include "kinds/kinds.h"
 #include "worker/client.h"
@@ -8,7 +9,6 @@
 
 #include "probes/probes.h"
 
-#include <atomic>
 #include <map>
 #include <chrono>
 #include <csignal>
@@ -18,7 +18,6 @@
 #include <fstream>
 #include <mutex>
 #include <set>
-#include <thread>
 
 namespace cg::grader {
 
@@ -95,26 +94,20 @@ TestResult gradeOne(const RubricTest& test, const GradeOptions& options) {
     return result;
 }
 
+// Runs work on every test, `jobs` at once, the results in the tests' order; progress
+// is called as each finishes, from one thread at a time.
 template <typename Result, typename Work>
 std::vector<Result> runPool(const std::vector<const RubricTest*>& tests, int jobs, Work work,
                             const std::function<void(const Result&, size_t, size_t)>& progress) {
     std::vector<Result> results(tests.size());
-    std::atomic<size_t> next{0};
     std::mutex mutex;
     size_t done = 0;
-    auto loop = [&] {
-        for (size_t i; (i = next.fetch_add(1)) < tests.size();) {
-            results[i] = work(*tests[i]);
-            std::lock_guard<std::mutex> lock(mutex);
-            ++done;
-            if (progress) progress(results[i], done, tests.size());
-        }
-    };
-    std::vector<std::thread> threads;
-    const int n = std::max(1, std::min<int>(jobs, static_cast<int>(tests.size())));
-    for (int t = 1; t < n; ++t) threads.emplace_back(loop);
-    loop();
-    for (std::thread& t : threads) t.join();
+    runConcurrently(tests.size(), jobs, [&](size_t i) {
+        results[i] = work(*tests[i]);
+        std::lock_guard<std::mutex> lock(mutex);
+        ++done;
+        if (progress) progress(results[i], done, tests.size());
+    });
     return results;
 }
 

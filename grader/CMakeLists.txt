@@ -27,7 +27,10 @@ add_library(cg_grader STATIC
   src/worker/protocol.cpp
   src/worker/sandbox.cpp
   src/worker/child.cpp
-  src/reports/report.cpp
+  src/reports/results.cpp
+  src/reports/terminal.cpp
+  src/reports/gradescope.cpp
+  src/reports/junit.cpp
   src/common/text.cpp
   src/submission/stage.cpp
 )

@@ -168,7 +168,18 @@ std::string terminalText(std::string_view text, bool oneLine, std::string_view i
     return out;
 }
 
-std::string xmlText(std::string_view text, bool attribute) {
+namespace {
+
+// How one markup language writes text: the five characters that are markup become
+// entities (the apostrophe's differs), tab, newline and return are written as these
+// strings, and the characters it forbids as U+FFFD.
+struct MarkupRules {
+    const char* apostrophe;
+    const char *tab, *newline, *carriageReturn;
+    bool (*forbidden)(uint32_t code);  // asked of every other character
+};
+
+std::string markupText(std::string_view text, const MarkupRules& rules) {
     std::string out;
     out.reserve(text.size() + text.size() / 8);
     for (size_t at = 0; at < text.size();) {
@@ -178,19 +189,85 @@ std::string xmlText(std::string_view text, bool attribute) {
             case '>': out += "&gt;"; break;
             case '&': out += "&amp;"; break;
             case '"': out += "&quot;"; break;
-            case '\'': out += "&apos;"; break;
-            case '\t': out += attribute ? "&#9;" : "\t"; break;
-            case '\n': out += attribute ? "&#10;" : "\n"; break;
-            case '\r': out += attribute ? "&#13;" : "\r"; break;
+            case '\'': out += rules.apostrophe; break;
+            case '\t': out += rules.tab; break;
+            case '\n': out += rules.newline; break;
+            case '\r': out += rules.carriageReturn; break;
             default:
-                // XML 1.0's Char production: no other C0 control, no U+FFFE or U+FFFF.
-                if (c.code < 0x20 || c.code == 0xFFFE || c.code == 0xFFFF) {
+                if (rules.forbidden(c.code)) {
                     appendUtf8(out, kReplacement);
                 } else {
                     appendChar(out, text, at, c);
                 }
         }
         at += c.length;
+    }
+    return out;
+}
+
+// XML 1.0's Char production: no other C0 control, no U+FFFE or U+FFFF.
+bool forbiddenInXml(uint32_t code) { return code < 0x20 || code == 0xFFFE || code == 0xFFFF; }
+
+// Controls and noncharacters are parse errors in HTML.
+bool forbiddenInHtml(uint32_t code) {
+    return code < 0x20 || (code >= 0x7F && code <= 0x9F) || code == 0xFFFE || code == 0xFFFF;
+}
+
+}  // namespace
+
+std::string xmlText(std::string_view text, bool attribute) {
+    // In an attribute, whitespace as character references: they survive the
+    // attribute-value normalisation of XML parsers.
+    static constexpr MarkupRules content = {"&apos;", "\t", "\n", "\r", forbiddenInXml};
+    static constexpr MarkupRules inAttribute = {"&apos;", "&#9;", "&#10;", "&#13;", forbiddenInXml};
+    return markupText(text, attribute ? inAttribute : content);
+}
+
+std::string htmlEscape(const std::string& text) {
+    // A return is dropped, so that a CRLF line ends once.
+    static constexpr MarkupRules html = {"&#39;", "\t", "\n", "", forbiddenInHtml};
+    return markupText(text, html);
+}
+
+std::string firstLine(const std::string& text, size_t limit) {
+    const std::string line = validUtf8(std::string_view(text).substr(0, text.find('\n')));
+    if (line.size() <= limit) return line;
+    size_t cut = limit;
+    while (cut > 0 && (static_cast<unsigned char>(line[cut]) & 0xC0) == 0x80) --cut;
+    return line.substr(0, cut) + "\xE2\x80\xA6";  // U+2026, the ellipsis
+}
+
+std::string safeFileName(const std::string& name) {
+    std::string out = name;
+    for (char& c : out) {
+        const bool plain = (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || c == '.' ||
+                           c == '-' || c == '_';
+        if (!plain) c = '_';
+    }
+    return out;
+}
+
+std::string base64Encode(const std::string& bytes) {
+    static const char* alphabet = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
+    auto byte = [&](size_t at) { return static_cast<uint32_t>(static_cast<unsigned char>(bytes[at])); };
+    std::string out;
+    out.reserve((bytes.size() + 2) / 3 * 4);
+    size_t i = 0;
+    for (; i + 2 < bytes.size(); i += 3) {
+        const uint32_t v = (byte(i) << 16) | (byte(i + 1) << 8) | byte(i + 2);
+        out += alphabet[(v >> 18) & 63];
+        out += alphabet[(v >> 12) & 63];
+        out += alphabet[(v >> 6) & 63];
+        out += alphabet[v & 63];
+    }
+    if (i < bytes.size()) {
+        // One or two bytes left: their six-bit groups, then '=' for each missing byte.
+        uint32_t v = byte(i) << 16;
+        if (i + 1 < bytes.size()) v |= byte(i + 1) << 8;
+        out += alphabet[(v >> 18) & 63];
+        out += alphabet[(v >> 12) & 63];
+        out += i + 1 < bytes.size() ? alphabet[(v >> 6) & 63] : '=';
+        out += '=';
     }
     return out;
 }

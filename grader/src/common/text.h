@@ -6,7 +6,8 @@
 // grader's own.
 //
 // One decoder serves every output: strict UTF-8 (RFC 3629), so that results.json,
-// junit.xml, index.html and the terminal agree on what a byte sequence means.
+// junit.xml, index.html and the terminal agree on what a byte sequence means. Every
+// escaping and safe-name rule of the grader is here, once.
 #include <cstddef>
 #include <cstdint>
 #include <string>
@@ -62,5 +63,23 @@ std::string terminalText(std::string_view text, bool oneLine, std::string_view i
 // and return; U+FFFE, U+FFFF) as U+FFFD. In an attribute, tab, newline and return are
 // character references, which survive the attribute-value normalisation of XML parsers.
 std::string xmlText(std::string_view text, bool attribute = false);
+
+// For HTML element content and quoted attribute values: valid UTF-8, & < > " ' as
+// entities, and the characters HTML calls parse errors (C0 controls but tab and newline,
+// C1 controls, DEL, U+FFFE, U+FFFF) as U+FFFD; a return is dropped, so that a CRLF line
+// ends once.
+std::string htmlEscape(const std::string& text);
+
+// The first line of `text` as valid UTF-8; longer than `limit` bytes, it is cut where a
+// character starts and ends in an ellipsis (a table cell's "why").
+std::string firstLine(const std::string& text, size_t limit);
+
+// A name (a test id, a task tag) as a file name in the report folder and as an HTML
+// fragment: letters, digits, '.', '-' and '_' stay (rubric ids only have those), every
+// other byte becomes '_'. ASCII by design, whatever the locale.
+std::string safeFileName(const std::string& name);
+
+// RFC 4648 base64, with padding (the HTML report's embedded images).
+std::string base64Encode(const std::string& bytes);
 
 }  // namespace cg::grader

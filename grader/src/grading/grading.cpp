@@ -23,19 +23,6 @@ namespace cg::grader {
 
 namespace fs = std::filesystem;
 
-const char* toString(Status status) {
-    switch (status) {
-        case Status::Passed: return "passed";
-        case Status::Failed: return "failed";
-        case Status::NotImplemented: return "not implemented";
-        case Status::Crashed: return "crashed";
-        case Status::TimedOut: return "timed out";
-        case Status::Skipped: return "skipped";
-        case Status::Error: return "error";
-    }
-    return "?";
-}
-
 SandboxPolicy sandboxPolicy(const GradeOptions& options, const std::vector<const RubricTest*>& tests) {
     SandboxPolicy policy;
     const RuntimeConfig& c = options.config;
@@ -51,14 +38,6 @@ SandboxPolicy sandboxPolicy(const GradeOptions& options, const std::vector<const
         if (!t->scene.empty()) policy.readable.push_back(fs::path(t->scene).parent_path().string());
     }
     return policy;
-}
-
-std::string safeFileName(const std::string& id) {
-    std::string name = id;
-    for (char& c : name) {
-        if (!std::isalnum(static_cast<unsigned char>(c)) && c != '.' && c != '-' && c != '_') c = '_';
-    }
-    return name;
 }
 
 namespace {

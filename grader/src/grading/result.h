@@ -1,21 +1,12 @@
 #pragma once
 // The outcome of one test, as every report shows it.
+#include "grading/status.h"
+
 #include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
 
 namespace cg::grader {
-
-enum class Status {
-    Passed,
-    Failed,          // ran, and the answer is wrong
-    NotImplemented,  // wrong, and its CG_TODO is still there
-    Crashed,         // a signal: segfault, abort, ...
-    TimedOut,
-    Skipped,         // cannot run on this machine (no headless GL)
-    Error,           // the grader could not run it (a missing reference, a bad rubric entry)
-};
-const char* toString(Status status);  // "passed", "failed", "not implemented", ...
 
 struct TestResult {
     std::string id;

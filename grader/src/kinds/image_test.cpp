@@ -4,6 +4,7 @@
 #include "cg/image.h"
 #include "cg/image_compare.h"
 #include "cg/scene.h"
+#include "common/text.h"
 #include "grading/grading.h"
 #include "kinds/image_explain.h"
 #include "kinds/kinds.h"

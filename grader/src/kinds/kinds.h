@@ -6,9 +6,6 @@
 
 namespace cg::grader {
 
-// A test id as a file name in the report folder.
-std::string safeFileName(const std::string& id);
-
 // numeric_test.cpp: a contract function at stored inputs against the solution's values.
 void gradeNumeric(const RubricTest& test, const GradeOptions& options, TestResult& result);
 BlessOutcome blessNumeric(const RubricTest& test, const GradeOptions& options);

@@ -1,6 +1,7 @@
 // Numeric tests: a contract function (in C++ or in GLSL) at the inputs stored in its
 // reference, scored against the solution's values; bless makes those references.
 #include "cg/error.h"
+#include "common/text.h"
 #include "kinds/kinds.h"
 #include "probes/lobe.h"
 #include "kinds/numeric.h"

@@ -1,5 +1,6 @@
 #include "reports/html_report.h"
-#include "reports/report.h"
+#include "reports/report_css.h"
+#include "reports/results.h"
 #include "common/text.h"
 
 #include "cg/error.h"
@@ -19,109 +20,18 @@ namespace cg::grader {
 
 namespace {
 
-// At most `limit` bytes, cut where a character starts, with a note of what was left out.
-std::string truncated(const std::string& text, size_t limit) { return capText(text, limit); }
-
-// The first line, at most `limit` bytes of it (cut where a character starts).
-std::string oneLine(const std::string& text, size_t limit) {
-    const std::string line = validUtf8(std::string_view(text).substr(0, text.find('\n')));
-    if (line.size() <= limit) return line;
-    size_t cut = limit;
-    while (cut > 0 && (static_cast<unsigned char>(line[cut]) & 0xC0) == 0x80) --cut;
-    return line.substr(0, cut) + "\xE2\x80\xA6";
-}
-
 std::string format(const char* pattern, double value) {
     char buffer[64];
     std::snprintf(buffer, sizeof buffer, pattern, value);
     return buffer;
 }
 
-const char* cssClass(Status status) {
-    switch (status) {
-        case Status::Passed: return "pass";
-        case Status::Failed: return "fail";
-        case Status::NotImplemented: return "todo";
-        case Status::Skipped: return "skip";
-        default: return "crash";  // crashed, timed out, could not run
-    }
-}
-
-// An id usable as a fragment: letters, digits, '.', '-' and '_' (rubric ids already are).
-std::string anchorOf(const std::string& id, size_t index) {
-    std::string anchor = "t-";
-    for (char c : id) {
-        const bool plain = (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || c == '.' ||
-                           c == '-' || c == '_';
-        anchor += plain ? c : '_';
-    }
-    return anchor + "-" + std::to_string(index);
-}
+// An id usable as a fragment (safeFileName's letters), unique by its index.
+std::string anchorOf(const std::string& id, size_t index) { return "t-" + safeFileName(id) + "-" + std::to_string(index); }
 
 std::string badge(Status status) {
-    return std::string("<span class=\"badge ") + cssClass(status) + "\">" + label(status) + "</span>";
+    return std::string("<span class=\"badge ") + statusInfo(status).htmlClass + "\">" + label(status) + "</span>";
 }
-
-const char* kStyle = R"css(
-:root{--pass:#1f7a3a;--fail:#c62828;--todo:#b26a00;--crash:#7b1fa2;--skip:#546e7a;--line:#d9dde3;--soft:#f5f7fa}
-*{box-sizing:border-box}
-body{font:15px/1.45 system-ui,-apple-system,"Segoe UI",Roboto,"DejaVu Sans",sans-serif;color:#1d232b;margin:0;background:#fff}
-main{max-width:1180px;margin:0 auto;padding:20px 24px 60px}
-h1{font-size:26px;margin:0 0 4px}
-h2{font-size:20px;margin:34px 0 10px;padding-bottom:4px;border-bottom:2px solid var(--line)}
-h3{font-size:16px;margin:0 0 6px;display:flex;gap:10px;align-items:baseline;flex-wrap:wrap}
-a{color:#1558b0;text-decoration:none}a:hover{text-decoration:underline}
-code,pre,.mono{font-family:"DejaVu Sans Mono",Menlo,Consolas,monospace;font-size:13px}
-.meta{color:#4a5563;margin:2px 0}
-.meta b{color:#1d232b;font-weight:600}
-header{display:flex;gap:28px;align-items:flex-start;flex-wrap:wrap;border-bottom:2px solid var(--line);padding-bottom:16px}
-header .info{flex:1 1 520px}
-.total{min-width:230px;text-align:center;background:var(--soft);border:1px solid var(--line);border-radius:8px;padding:10px 18px}
-.total .big{font-size:34px;font-weight:700}
-.total .of{color:#4a5563}
-.bar{height:8px;background:#e3e7ec;border-radius:4px;overflow:hidden;min-width:80px}
-.bar span{display:block;height:100%;background:var(--pass)}
-.bar.low span{background:var(--fail)}.bar.mid span{background:var(--todo)}
-table{border-collapse:collapse;width:100%}
-th,td{text-align:left;padding:4px 8px;border-bottom:1px solid var(--line);vertical-align:top}
-th{background:var(--soft);font-weight:600;font-size:13px}
-td.num,th.num{text-align:right;white-space:nowrap}
-table.assignments{width:auto;margin-top:10px}
-table.assignments td{border:0;padding:2px 10px 2px 0}
-table.tests{table-layout:fixed}
-table.tests td{white-space:nowrap;overflow:hidden;text-overflow:ellipsis;padding:3px 8px}
-table.tests td.why{color:#38414d;font-size:13px}
-table.tests tr.pass td.why{color:#6b7583}
-table.tests tr:not(.pass) td{background:#fff8f7}
-.badge{display:inline-block;min-width:52px;text-align:center;font:700 11px/18px system-ui,sans-serif;color:#fff;border-radius:3px;padding:0 6px;letter-spacing:.04em}
-.pass{--c:var(--pass)}.fail{--c:var(--fail)}.todo{--c:var(--todo)}.crash{--c:var(--crash)}.skip{--c:var(--skip)}
-.badge{background:var(--c)}
-section.test{border:1px solid var(--line);border-left:5px solid var(--c);border-radius:6px;padding:12px 16px;margin:14px 0;background:#fff}
-section.test .pts{margin-left:auto;font-weight:600;white-space:nowrap}
-.summary{margin:4px 0 8px;font-weight:500}
-pre{background:var(--soft);border:1px solid var(--line);border-radius:4px;padding:8px 10px;margin:6px 0;white-space:pre-wrap;overflow-wrap:anywhere;max-height:26em;overflow:auto}
-pre.output{background:#1e2228;color:#e6e6e6;border-color:#1e2228}
-.label{font-size:12px;font-weight:600;color:#4a5563;text-transform:uppercase;letter-spacing:.05em;margin-top:10px}
-.images{display:flex;gap:12px;flex-wrap:wrap;margin:8px 0}
-figure{margin:0;text-align:center}
-figure img{display:block;max-width:100%;height:auto;border:1px solid var(--line);background:#000;image-rendering:pixelated}
-figure.plot img{background:#fff}
-figcaption{font-size:12px;color:#4a5563;margin-top:3px}
-.missing{display:flex;align-items:center;justify-content:center;width:256px;height:120px;border:1px dashed #aab;color:#667;font-size:12px;padding:8px}
-table.metrics{width:auto;margin:6px 0}
-table.metrics td,table.metrics th{padding:2px 12px 2px 0;border-bottom:1px solid #eceff3}
-.ok{color:var(--pass);font-weight:600}.over{color:var(--fail);font-weight:600}
-details.test{border:1px solid var(--line);border-left:5px solid var(--c);border-radius:6px;margin:6px 0;padding:4px 12px}
-details.test>summary{cursor:pointer;display:flex;gap:10px;align-items:baseline;flex-wrap:wrap;list-style:none}
-details.test>summary::before{content:"\25B8";color:#889}
-details.test[open]>summary::before{content:"\25BE"}
-details.test[open]{padding-bottom:10px}
-details.output>summary{cursor:pointer;font-size:13px;color:#4a5563}
-table.props td.holds{color:var(--pass)}table.props td.notrun{color:var(--todo)}table.props td.fails{color:var(--fail);font-weight:700}table.props td.expected{color:var(--todo)}
-.note{color:#4a5563;font-size:13px}
-.lostlist{margin-top:10px;font-size:13px}.lostlist a{color:var(--c)}
-footer{margin-top:40px;color:#7a8492;font-size:12px}
-)css";
 
 class Embedder {
 public:
@@ -274,7 +184,7 @@ std::string otherMetrics(const TestResult& r) {
         } else {
             text = value.dump();
         }
-        text = truncated(text, 2048);
+        text = capText(text, 2048);
         const bool multiline = text.find('\n') != std::string::npos;
         rows += "<tr><td>" + htmlEscape(it == names.end() ? key : it->second) + "</td><td>" +
                 (multiline ? "<pre>" + htmlEscape(text) + "</pre>" : "<span class=\"mono\">" + htmlEscape(text) + "</span>") +
@@ -288,7 +198,7 @@ std::string testBody(const TestResult& r, Embedder& embed, const HtmlReportLimit
     if (!r.summary.empty()) html += "<div class=\"summary\">" + htmlEscape(r.summary) + "</div>";
     if (!r.details.empty()) {
         html += "<div class=\"label\">details</div><pre class=\"details\">" +
-                htmlEscape(truncated(r.details, limits.maxDetailBytes)) + "</pre>";
+                htmlEscape(capText(r.details, limits.maxDetailBytes)) + "</pre>";
     }
     if (isImageTest(r)) {
         html += "<div class=\"images\">";
@@ -310,7 +220,7 @@ std::string testBody(const TestResult& r, Embedder& embed, const HtmlReportLimit
     if (!r.output.empty()) {
         html += std::string("<details class=\"output\"") + (failed ? " open" : "") + "><summary>what your code printed (" +
                 std::to_string(r.output.size()) + " bytes)</summary><pre class=\"output\">" +
-                htmlEscape(truncated(r.output, limits.maxOutputBytes)) + "</pre></details>";
+                htmlEscape(capText(r.output, limits.maxOutputBytes)) + "</pre></details>";
     }
     html += "<div class=\"note\">" + htmlEscape(r.id);
     if (!r.function.empty()) html += " &middot; tests <code>" + htmlEscape(r.function) + "</code>";
@@ -378,58 +288,6 @@ std::string propertiesTable(const std::vector<TestResult>& results, const std::v
 
 }  // namespace
 
-std::string htmlEscape(const std::string& text) {
-    std::string out;
-    out.reserve(text.size() + text.size() / 8);
-    for (size_t i = 0; i < text.size();) {
-        const Utf8Char c = decodeUtf8(text, i);
-        switch (c.code) {
-            case '&': out += "&amp;"; break;
-            case '<': out += "&lt;"; break;
-            case '>': out += "&gt;"; break;
-            case '"': out += "&quot;"; break;
-            case '\'': out += "&#39;"; break;
-            case '\t':
-            case '\n': out += static_cast<char>(c.code); break;
-            case '\r': break;  // a CRLF line ends once
-            default:
-                // Controls and noncharacters are parse errors in HTML: shown as U+FFFD.
-                if (!c.valid || c.code < 0x20 || (c.code >= 0x7F && c.code <= 0x9F) || c.code == 0xFFFE || c.code == 0xFFFF) {
-                    appendUtf8(out, 0xFFFD);
-                } else {
-                    out.append(text, i, c.length);
-                }
-        }
-        i += c.length;
-    }
-    return out;
-}
-
-std::string base64Encode(const std::string& bytes) {
-    static const char* alphabet = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
-    std::string out;
-    out.reserve((bytes.size() + 2) / 3 * 4);
-    size_t i = 0;
-    for (; i + 2 < bytes.size(); i += 3) {
-        const uint32_t v = (static_cast<uint32_t>(static_cast<unsigned char>(bytes[i])) << 16) |
-                           (static_cast<uint32_t>(static_cast<unsigned char>(bytes[i + 1])) << 8) |
-                           static_cast<uint32_t>(static_cast<unsigned char>(bytes[i + 2]));
-        out += alphabet[(v >> 18) & 63];
-        out += alphabet[(v >> 12) & 63];
-        out += alphabet[(v >> 6) & 63];
-        out += alphabet[v & 63];
-    }
-    if (i < bytes.size()) {
-        uint32_t v = static_cast<uint32_t>(static_cast<unsigned char>(bytes[i])) << 16;
-        if (i + 1 < bytes.size()) v |= static_cast<uint32_t>(static_cast<unsigned char>(bytes[i + 1])) << 8;
-        out += alphabet[(v >> 18) & 63];
-        out += alphabet[(v >> 12) & 63];
-        out += i + 1 < bytes.size() ? alphabet[(v >> 6) & 63] : '=';
-        out += '=';
-    }
-    return out;
-}
-
 std::string renderHtmlReport(const std::vector<TestResult>& graded, const HtmlReportInfo& info,
                              const std::string& reportDir, const HtmlReportLimits& limits) {
     const std::vector<TestResult> results = bounded(graded);
@@ -475,7 +333,7 @@ std::string renderHtmlReport(const std::vector<TestResult>& graded, const HtmlRe
             // No script, no network: the report shows what it holds and nothing else.
             "<meta http-equiv=\"Content-Security-Policy\" content=\"default-src 'none'; img-src data:; style-src 'unsafe-inline'\">\n"
             "<title>" + htmlEscape(title) + " &ndash; " + points(score) + " / " + points(maxScore) + "</title>\n<style>" +
-            kStyle + "</style>\n</head>\n<body>\n<main>\n";
+            kReportCss + "</style>\n</head>\n<body>\n<main>\n";
 
     // The header: what was graded, when, how, and the score.
     html += "<header>\n<div class=\"info\"><h1>" + htmlEscape(title) + "</h1>\n";
@@ -502,7 +360,7 @@ std::string renderHtmlReport(const std::vector<TestResult>& graded, const HtmlRe
                 html += " &hellip;";
                 break;
             }
-            html += std::string(listed > 1 ? ", " : "") + "<a class=\"mono " + cssClass(results[i].status) + "\" href=\"#" +
+            html += std::string(listed > 1 ? ", " : "") + "<a class=\"mono " + statusInfo(results[i].status).htmlClass + "\" href=\"#" +
                     anchors[i] + "\">" + htmlEscape(results[i].id) + "</a>";
         }
         if (!tasks.empty()) {
@@ -538,8 +396,8 @@ std::string renderHtmlReport(const std::vector<TestResult>& graded, const HtmlRe
             }
             continue;
         }
-        const std::string why = oneLine(r.summary, 200);
-        html += std::string("<tr class=\"") + cssClass(r.status) + "\"><td>" + badge(r.status) + "</td><td><a class=\"mono\" href=\"#" +
+        const std::string why = firstLine(r.summary, 200);
+        html += std::string("<tr class=\"") + statusInfo(r.status).htmlClass + "\"><td>" + badge(r.status) + "</td><td><a class=\"mono\" href=\"#" +
                 anchors[i] + "\">" + htmlEscape(r.id) + "</a></td><td title=\"" + htmlEscape(r.name) + "\">" + htmlEscape(r.name) +
                 "</td><td class=\"num mono\">" + points(r.score) + "/" + points(r.maxScore) + "</td><td class=\"why\" title=\"" +
                 htmlEscape(why) + "\">" + htmlEscape(why) + "</td></tr>\n";
@@ -553,7 +411,7 @@ std::string renderHtmlReport(const std::vector<TestResult>& graded, const HtmlRe
         for (size_t i = 0; i < results.size(); ++i) {
             const TestResult& r = results[i];
             if (r.status == Status::Passed || isFolded(r)) continue;
-            html += std::string("<section class=\"test ") + cssClass(r.status) + "\" id=\"" + anchors[i] + "\">\n<h3>" +
+            html += std::string("<section class=\"test ") + statusInfo(r.status).htmlClass + "\" id=\"" + anchors[i] + "\">\n<h3>" +
                     badge(r.status) + "<span class=\"mono\">" + htmlEscape(r.id) + "</span><span>" + htmlEscape(r.name) +
                     "</span><span class=\"pts\">" + points(r.score) + " / " + points(r.maxScore) + "</span></h3>\n" +
                     testBody(r, embed, limits, true) + "\n</section>\n";
@@ -577,7 +435,7 @@ std::string renderHtmlReport(const std::vector<TestResult>& graded, const HtmlRe
                 const TestResult& r = results[i];
                 html += "<li" + (anchored[i] ? std::string() : " id=\"" + anchors[i] + "\"") + "><span class=\"mono\">" +
                         htmlEscape(r.id) + "</span> " + htmlEscape(r.name) + " (" + points(r.score) + " / " +
-                        points(r.maxScore) + "): " + htmlEscape(oneLine(r.summary, 300)) + "</li>\n";
+                        points(r.maxScore) + "): " + htmlEscape(firstLine(r.summary, 300)) + "</li>\n";
                 anchored[i] = true;
             }
             html += "</ul>\n</details>\n";

@@ -5,7 +5,8 @@
 // lost points with its worst input, its images or lobe plot, and what the code printed.
 //
 // Everything that comes from a test (names, summaries, details, what the submission
-// printed) is escaped: a submission that prints markup shows it as text.
+// printed) goes through htmlEscape (common/text.h): a submission that prints markup shows
+// it as text. The page's style is report.css, embedded when the grader is built.
 #include "grading/result.h"
 #include "common/text.h"
 
@@ -30,14 +31,6 @@ struct HtmlReportLimits {
     size_t maxImageBytes = 4 * 1024 * 1024;  // one embedded file
     size_t maxEmbeddedBytes = 24 * 1024 * 1024;  // all embedded files together (before base64)
 };
-
-// Text made safe for HTML element content and quoted attribute values: & < > " ' become
-// entities, ill-formed UTF-8 (text.h), control characters (but tab and newline; a return
-// is dropped) and U+FFFE, U+FFFF become U+FFFD.
-std::string htmlEscape(const std::string& text);
-
-// RFC 4648 base64, with padding.
-std::string base64Encode(const std::string& bytes);
 
 // The report as a string. Image and plot paths in the results are relative to
 // `reportDir`, where the grader wrote them; a missing or unreadable file is shown as

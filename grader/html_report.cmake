@@ -13,4 +13,5 @@ if(NOT _cg_raw_string_end EQUAL -1)
 endif()
 set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS "${_cg_report_css}")
 configure_file(src/reports/report_css.cpp.in "${CMAKE_CURRENT_BINARY_DIR}/report_css.cpp" @ONLY)
-target_sources(cg_grader PRIVATE src/reports/html_report.cpp "${CMAKE_CURRENT_BINARY_DIR}/report_css.cpp")
+target_sources(cg_grader PRIVATE src/reports/html_report.cpp src/reports/embed.cpp
+                                 "${CMAKE_CURRENT_BINARY_DIR}/report_css.cpp")

@@ -3,6 +3,7 @@
 #include "cg/error.h"
 #include "cg/image.h"
 #include "cg/image_compare.h"
+#include "cg/parallel.h"
 #include "cg/scene.h"
 #include "common/text.h"
 #include "grading/grading.h"
@@ -11,13 +12,11 @@
 #include "worker/sandbox.h"
 #include "worker/client.h"
 
-#include <atomic>
 #include <cmath>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <mutex>
-#include <thread>
 
 namespace cg::grader {
 
@@ -265,41 +264,34 @@ std::vector<SuspectBlessOutcome> blessSuspects(const std::vector<const RubricTes
     std::vector<std::vector<std::optional<SuspectSignature>>> found(images.size(),
                                                                     std::vector<std::optional<SuspectSignature>>(bugs.size()));
     std::vector<std::string> errors(images.size());
-    std::atomic<size_t> next{0};
     std::mutex mutex;
-    auto work = [&] {
-        for (size_t k; (k = next.fetch_add(1)) < images.size() * bugs.size();) {
-            const size_t t = k / bugs.size(), b = k % bugs.size();
-            if (!images[t]) continue;
-            const RubricTest& test = *images[t];
-            try {
-                const fs::path kept = fs::path(fromRendersDir) / (test.id + "__" + bugs[b].name + ".png");
-                if (!fromRendersDir.empty() && !fs::exists(kept)) continue;
-                const Image render = fromRendersDir.empty()
-                                         ? quantizeLikePng(renderOrThrow(test, perBug[b], "seeded bug " + bugs[b].name))
-                                         : readPng(kept.string());
-                if (render.width != references[t].width || render.height != references[t].height) {
-                    throw Error("seeded bug " + bugs[b].name + " renders at another size than the reference");
-                }
-                const ImageComparison cmp = compareImages(render, references[t]);
-                if (cmp.flipMean <= test.tolerance.flipMean && cmp.rmse <= test.tolerance.rmse) continue;
-                if (!keepRendersDir.empty()) {
-                    writePng(render, (fs::path(keepRendersDir) / (test.id + "__" + bugs[b].name + ".png")).string());
-                }
-                SuspectSignature s{bugs[b].name, bugs[b].cause, cmp.flipMean, cmp.rmse,
-                                   differenceSignature(render, references[t])};
-                std::lock_guard<std::mutex> lock(mutex);
-                found[t][b] = std::move(s);
-            } catch (const std::exception& e) {
-                std::lock_guard<std::mutex> lock(mutex);
-                errors[t] += (errors[t].empty() ? "" : "; ") + std::string(e.what());
+    runConcurrently(images.size() * bugs.size(), effectiveJobs(options), [&](size_t k) {
+        const size_t t = k / bugs.size(), b = k % bugs.size();
+        if (!images[t]) return;
+        const RubricTest& test = *images[t];
+        try {
+            const fs::path kept = fs::path(fromRendersDir) / (test.id + "__" + bugs[b].name + ".png");
+            if (!fromRendersDir.empty() && !fs::exists(kept)) return;
+            const Image render = fromRendersDir.empty()
+                                     ? quantizeLikePng(renderOrThrow(test, perBug[b], "seeded bug " + bugs[b].name))
+                                     : readPng(kept.string());
+            if (render.width != references[t].width || render.height != references[t].height) {
+                throw Error("seeded bug " + bugs[b].name + " renders at another size than the reference");
             }
+            const ImageComparison cmp = compareImages(render, references[t]);
+            if (cmp.flipMean <= test.tolerance.flipMean && cmp.rmse <= test.tolerance.rmse) return;
+            if (!keepRendersDir.empty()) {
+                writePng(render, (fs::path(keepRendersDir) / (test.id + "__" + bugs[b].name + ".png")).string());
+            }
+            SuspectSignature s{bugs[b].name, bugs[b].cause, cmp.flipMean, cmp.rmse,
+                               differenceSignature(render, references[t])};
+            std::lock_guard<std::mutex> lock(mutex);
+            found[t][b] = std::move(s);
+        } catch (const std::exception& e) {
+            std::lock_guard<std::mutex> lock(mutex);
+            errors[t] += (errors[t].empty() ? "" : "; ") + std::string(e.what());
         }
-    };
-    std::vector<std::thread> threads;
-    for (int j = 1; j < effectiveJobs(options); ++j) threads.emplace_back(work);
-    work();
-    for (std::thread& thread : threads) thread.join();
+    });
     for (size_t t = 0; t < images.size(); ++t) {
         SuspectBlessOutcome& outcome = outcomes[t];
         if (!images[t]) continue;

@@ -25,24 +25,48 @@ target_link_libraries(cg_contract INTERFACE glm::glm)
 
 set_property(GLOBAL PROPERTY CG_COURSE_MODULES "")
 
+# How a module's own code is compiled; the shared objects below get the same flags.
+# Only cg_course_api() is visible: two modules (submission and solution) can be loaded
+# into one process without their symbols interposing each other.
+function(_cg_course_compile_options target plain)
+  target_link_libraries(${target} PRIVATE cg_contract)
+  target_include_directories(${target} PRIVATE "${CMAKE_SOURCE_DIR}/framework/include")
+  if(plain)
+    target_compile_options(${target} PRIVATE -fno-sanitize=all)
+  endif()
+  set_target_properties(${target} PROPERTIES
+    CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON POSITION_INDEPENDENT_CODE ON)
+endfunction()
+
+# The object library that compiles <source> once for every module that takes it
+# unchanged (one for instrumented modules, one for plain ones under CG_SANITIZE).
+function(_cg_shared_course_object out source plain)
+  file(RELATIVE_PATH _relative "${CMAKE_SOURCE_DIR}" "${source}")
+  string(MAKE_C_IDENTIFIER "cg_course_object_${_relative}" _target)
+  if(plain)
+    string(APPEND _target "_plain")
+  endif()
+  if(NOT TARGET ${_target})
+    add_library(${_target} OBJECT "${source}")
+    _cg_course_compile_options(${_target} ${plain})
+  endif()
+  set(${out} ${_target} PARENT_SCOPE)
+endfunction()
+
 # The framework's glue in every module (the exported function table, the model
 # dispatch, the record of CG_TODOs), compiled once for all of them; the caged builds
 # of submissions (grader/src/submission/build_main.cpp) link these same objects.
-function(_cg_add_glue name)
+function(_cg_add_glue name plain)
   add_library(${name} OBJECT
     "${CMAKE_SOURCE_DIR}/framework/module_glue/dispatch.cpp"
     "${CMAKE_SOURCE_DIR}/framework/module_glue/export.cpp"
     "${CMAKE_SOURCE_DIR}/framework/module_glue/todo.cpp")
-  target_link_libraries(${name} PRIVATE cg_contract)
-  target_include_directories(${name} PRIVATE "${CMAKE_SOURCE_DIR}/framework/include")
-  set_target_properties(${name} PROPERTIES
-    CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON POSITION_INDEPENDENT_CODE ON)
+  _cg_course_compile_options(${name} ${plain})
 endfunction()
-_cg_add_glue(cg_course_glue)
+_cg_add_glue(cg_course_glue OFF)
 if(CG_SANITIZE)
   # For the uninstrumented modules (below) and the caged builds.
-  _cg_add_glue(cg_course_glue_plain)
-  target_compile_options(cg_course_glue_plain PRIVATE -fno-sanitize=all)
+  _cg_add_glue(cg_course_glue_plain ON)
   set(CG_CAGE_GLUE cg_course_glue_plain)
 else()
   set(CG_CAGE_GLUE cg_course_glue)
@@ -66,22 +90,33 @@ function(cg_add_course_module name dir)
     endif()
   endforeach()
   set(_glue cg_course_glue)
-  if(CG_SANITIZE AND ARG_OVERRIDES)
-    set(_glue cg_course_glue_plain)
-  endif()
-  add_library(${name} MODULE ${_sources} $<TARGET_OBJECTS:${_glue}>)
-  target_link_libraries(${name} PRIVATE cg_contract)
   # Deliberately broken code (seeded bugs, hostile and crashing test submissions: modules
   # with OVERRIDES) is not instrumented under CG_SANITIZE: its null pointer must stay a
   # SIGSEGV for the grader to report, not a sanitizer's report and exit 1.
+  set(_plain OFF)
   if(CG_SANITIZE AND ARG_OVERRIDES)
-    target_compile_options(${name} PRIVATE -fno-sanitize=all)
+    set(_glue cg_course_glue_plain)
+    set(_plain ON)
   endif()
-  target_include_directories(${name} PRIVATE "${CMAKE_SOURCE_DIR}/framework/include")
-  # Only cg_course_api() is visible: two modules (submission and solution) can be
-  # loaded into one process without their symbols interposing each other.
-  set_target_properties(${name} PROPERTIES
-    CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON PREFIX "lib")
+  # A file of solutions/ or assignments/ that a module takes unchanged is compiled once
+  # for every module that takes it (_cg_shared_course_object); only a module's own files
+  # (its overrides, its edited copies) are compiled for it alone. ~45 seeded bugs and
+  # hostile submissions each change one file: this saves most of their compile time.
+  set(_own "")
+  set(_shared "")
+  foreach(_source IN LISTS _sources)
+    string(FIND "${_source}" "${CMAKE_SOURCE_DIR}/solutions/" _in_solutions)
+    string(FIND "${_source}" "${CMAKE_SOURCE_DIR}/assignments/" _in_stubs)
+    if(_in_solutions EQUAL 0 OR _in_stubs EQUAL 0)
+      _cg_shared_course_object(_object "${_source}" ${_plain})
+      list(APPEND _shared "$<TARGET_OBJECTS:${_object}>")
+    else()
+      list(APPEND _own "${_source}")
+    endif()
+  endforeach()
+  add_library(${name} MODULE ${_own} ${_shared} $<TARGET_OBJECTS:${_glue}>)
+  _cg_course_compile_options(${name} ${_plain})
+  set_target_properties(${name} PROPERTIES PREFIX "lib")
   set(_shaders "${dir}/shaders")
   if(ARG_OVERRIDES)
     set(_shaders "${ARG_OVERRIDES}/shaders|${_shaders}")

@@ -1,9 +1,5 @@
 include(Catch)
 
-# One Catch2 main, compiled once (Catch2 v2's main is the slow part to compile).
-add_library(cg_catch_main OBJECT catch_main.cpp)
-target_link_libraries(cg_catch_main PUBLIC Catch2::Catch2)
-
 # The test cases of <name> that match the Catch2 test spec <spec> ("" for all) as CTest
 # tests, with the CTest label <label> ("" for none). The spec only chooses which cases are
 # listed: each CTest test still runs its own case by name.
@@ -20,6 +16,18 @@ function(_cg_discover_catch_tests name timeout spec label)
     EXTRA_ARGS -w NoTests
     PROPERTIES ${_properties})
 endfunction()
+
+# Extra flags for the test programs' own code, after the build type's: the ci preset
+# compiles them with -O1, which takes a fifth less time than -O2 (test_reports.cpp: 7.8 s
+# against 10.1 s) while the framework, the grader and the modules they test keep the
+# build type's flags.
+set(CG_TEST_CODE_FLAGS "" CACHE STRING "extra compile flags for the test programs' own code")
+separate_arguments(_cg_test_code_flags UNIX_COMMAND "${CG_TEST_CODE_FLAGS}")
+
+# One Catch2 main, compiled once (Catch2 v2's main is the slow part to compile).
+add_library(cg_catch_main OBJECT catch_main.cpp)
+target_link_libraries(cg_catch_main PUBLIC Catch2::Catch2)
+target_compile_options(cg_catch_main PRIVATE ${_cg_test_code_flags})
 
 # Each test file is one executable; each of its TEST_CASEs is its own CTest test.
 # The tests find the build's programs and modules through CG_TEST_* definitions.
@@ -39,6 +47,7 @@ function(cg_add_catch_test name)
     CG_TEST_BINARY_DIR="${CMAKE_BINARY_DIR}"
     CG_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
   cg_warnings(${name})
+  target_compile_options(${name} PRIVATE ${_cg_test_code_flags})
   if(ARG_SLOW)
     _cg_discover_catch_tests(${name} ${ARG_TIMEOUT} "~[slow]" "")
     _cg_discover_catch_tests(${name} ${ARG_TIMEOUT} "[slow]" slow)

@@ -32,7 +32,6 @@
 #include <cstdio>
 #include <cstdlib>
 #include <glm/glm.hpp>
-#include <glm/gtc/matrix_inverse.hpp>
 #include <memory>
 #include <string>
 #include <thread>
@@ -101,22 +100,11 @@ struct Split {
 class Phases {
 public:
     Phases(const cg::CourseApi& api, cg::raster::Rasterizer& rasterizer, const cg::Scene& scene)
-        : api_(api), rasterizer_(rasterizer), scene_(scene), mesh_(*scene.objects[0].mesh) {
-        const cg::SceneObject& object = scene.objects[0];
-        for (const cg::Light& l : scene.lights) lights_.push_back({l.position, l.intensity});
+        : api_(api), rasterizer_(rasterizer), scene_(scene), mesh_(*scene.objects[0].mesh),
+          frame_(cg::makeFrame(scene)) {
+        // The uniforms as the pipeline makes them (its light arrays point into frame_).
         draw_.api = &api;
-        cg::ShadingUniforms& u = draw_.uniforms;
-        u.model = object.modelMatrix;
-        u.normalMatrix = glm::inverseTranspose(glm::mat3(object.modelMatrix));
-        u.viewProjection =
-            scene.camera.projection(static_cast<float>(scene.width) / static_cast<float>(scene.height)) *
-            scene.camera.view();
-        u.eye = scene.camera.eye;
-        u.reflectionModel = scene.materials[0].model;
-        u.material = scene.materials[0].params;
-        u.ambient = scene.ambient;
-        u.pointLights = lights_.data();
-        u.pointLightCount = static_cast<int>(lights_.size());
+        draw_.uniforms = cg::raster::shadingUniforms(frame_, frame_.objects[0]);
         options_.attributeCount = 6;
     }
 
@@ -157,7 +145,7 @@ private:
     cg::raster::Rasterizer& rasterizer_;
     const cg::Scene& scene_;
     const cg::Mesh& mesh_;
-    std::vector<cg::PointLight> lights_;
+    cg::Frame frame_;
     PhongDraw draw_;
     cg::raster::DrawOptions options_;
     std::vector<cg::raster::Vertex> vertices_;

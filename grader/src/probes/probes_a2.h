@@ -62,7 +62,7 @@ ProbeInput floats(std::initializer_list<float> values, std::string label = "");
 
 // --- reference pieces, for the suspects ---------------------------------------
 
-inline bool above(const BrdfInput& x) { return glm::dot(x.n, x.l) > 0.0f && glm::dot(x.n, x.v) > 0.0f; }
+inline bool above(const BrdfInput& x) { return aboveSurface(x.n, x.l, x.v); }
 inline float lobe(float c, float s) { return std::pow(std::max(c, 0.0f), s); }
 inline glm::vec3 mirror(glm::vec3 l, glm::vec3 n) { return 2.0f * glm::dot(l, n) * n - l; }
 inline glm::vec3 half(glm::vec3 l, glm::vec3 v) {

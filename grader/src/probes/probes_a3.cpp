@@ -232,7 +232,7 @@ glm::vec3 halfVector(glm::vec3 l, glm::vec3 v) {
 // The framework's evaluateBrdf with the solution's A2 functions, for the models the
 // random inputs use (see the top of the file).
 glm::vec3 brdf(const Packed& p, glm::vec3 n, glm::vec3 l, glm::vec3 v, bool guarded) {
-    if (guarded && !(glm::dot(n, l) > 0.0f && glm::dot(n, v) > 0.0f)) return glm::vec3(0.0f);
+    if (guarded && !aboveSurface(n, l, v)) return glm::vec3(0.0f);
     const Material& m = p.material;
     const glm::vec3 diffuse = m.kd / kPiF;
     if (p.reflectionModel == ReflectionModel::Lambert) return diffuse;

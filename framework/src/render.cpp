@@ -41,22 +41,18 @@ RenderResult renderScene(const Scene& scene, const CourseModule& module, const R
     auto stage = [&settings](const char* what) {
         if (settings.onStage) settings.onStage(what);
     };
-    RenderResult result;
     const Frame frame = makeFrame(scene);
-    if (settings.path == RenderPath::Software) {
-        FrameRenderer renderer(module, settings);
-        stage("rendering (software)");
-        result.image = renderer.render(frame);
-        result.device = "the software rasterizer";
-        result.todos = renderer.todos();
-        return result;
+    // The GL path draws into a headless context that lives for the render.
+    std::unique_ptr<gl::OffscreenContext> context;
+    if (settings.path == RenderPath::GL) {
+        stage("creating the GL context");
+        context = gl::OffscreenContext::create(settings.backend);
     }
-    stage("creating the GL context");
-    const std::unique_ptr<gl::OffscreenContext> context = gl::OffscreenContext::create(settings.backend);
     FrameRenderer renderer(module, settings);
-    stage("rendering");
+    stage(context ? "rendering" : "rendering (software)");
+    RenderResult result;
     result.image = renderer.render(frame);
-    result.device = context->description();
+    result.device = context ? context->description() : "the software rasterizer";
     result.todos = renderer.todos();
     return result;
 }

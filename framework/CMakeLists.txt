@@ -49,6 +49,7 @@ add_library(cg STATIC
   src/render.cpp
   src/environment.cpp
   src/lobe.cpp
+  src/brdf_table.cpp
   src/parallel.cpp
   src/raster/pipeline.cpp
   src/raster/rasterizer.cpp

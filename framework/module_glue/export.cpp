@@ -2,6 +2,7 @@
 // module's implementation of the contract.
 #include "cg/course_api.h"
 #include "cg/brdf.h"
+#include "cg/measured.h"
 #include "cg/shading.h"
 #include "cg/vectors.h"
 
@@ -37,6 +38,13 @@ extern "C" __attribute__((visibility("default"))) const cg::CourseApi* cg_course
         &cg::gouraudVertex,
         &cg::phongVertex,
         &cg::phongFragment,
+        &cg::tableLookup,
+        &cg::tabulatedBrdf,
+        &cg::fitResidual,
+        &cg::shBasis,
+        &cg::shProject,
+        &cg::shEvaluate,
+        &cg::shIrradiance,
         &cg::course::resetTodos,
         &cg::course::todoCount,
         &cg::course::todoAt,

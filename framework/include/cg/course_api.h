@@ -4,6 +4,7 @@
 // exports one table through cg_course_api(); the programs load modules at run time
 // (cg/course.h), so the submission and the solution can live in one process.
 #include "cg/material.h"
+#include "cg/measured.h"
 #include "cg/shading.h"
 
 #include <glm/vec3.hpp>
@@ -22,7 +23,7 @@ struct TodoRecord {
 
 // Bumped whenever the table's layout changes; a module built against another
 // layout is refused when it is loaded.
-inline constexpr int kCourseAbiVersion = 3;
+inline constexpr int kCourseAbiVersion = 4;
 
 struct CourseApi {
     int abiVersion;
@@ -55,6 +56,15 @@ struct CourseApi {
     Varyings (*gouraudVertex)(const ShadingUniforms& u, const VertexInput& in);
     Varyings (*phongVertex)(const ShadingUniforms& u, const VertexInput& in);
     glm::vec3 (*phongFragment)(const ShadingUniforms& u, const Varyings& in);
+
+    // Assignment 4: measured reflectance (assignments/include/cg/measured.h)
+    glm::vec3 (*tableLookup)(const BrdfTable& table, float thetaI, float thetaO, float deltaPhi);
+    glm::vec3 (*tabulatedBrdf)(const BrdfTable& table, glm::vec3 n, glm::vec3 l, glm::vec3 v);
+    glm::vec3 (*fitResidual)(FitModel model, const Material& base, const float* params, const FitSample& s);
+    float (*shBasis)(int l, int m, glm::vec3 dir);
+    void (*shProject)(const EnvironmentMap& env, int order, glm::vec3* coeffs);
+    glm::vec3 (*shEvaluate)(const glm::vec3* coeffs, int order, glm::vec3 dir);
+    glm::vec3 (*shIrradiance)(const glm::vec3* coeffs, int order, glm::vec3 n);
 
     // The CG_TODOs reached since the last resetTodos(), in the order first reached.
     void (*resetTodos)();

@@ -35,6 +35,9 @@ endif()
 string(REPLACE ";" ", then " _resolved "${_resolved}")
 set(CG_GL_BACKEND_RESOLVED "${_resolved}" PARENT_SCOPE)
 
+# Eigen's Levenberg–Marquardt (header-only, Debian: libeigen3-dev) for the BRDF fit, src/fit.cpp.
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+
 add_library(cg STATIC
   src/error.cpp
   src/image.cpp
@@ -50,6 +53,7 @@ add_library(cg STATIC
   src/environment.cpp
   src/lobe.cpp
   src/brdf_table.cpp
+  src/fit.cpp
   src/parallel.cpp
   src/raster/pipeline.cpp
   src/raster/rasterizer.cpp
@@ -69,7 +73,7 @@ target_include_directories(cg PUBLIC
   "${CMAKE_SOURCE_DIR}/assignments/include")
 target_link_libraries(cg
   PUBLIC glm::glm nlohmann_json::nlohmann_json cg_glad
-  PRIVATE tinyobjloader PkgConfig::STB Threads::Threads ${CMAKE_DL_LIBS})
+  PRIVATE tinyobjloader PkgConfig::STB Threads::Threads Eigen3::Eigen ${CMAKE_DL_LIBS})
 target_compile_definitions(cg PRIVATE $<$<BOOL:${CG_WITH_OSMESA}>:CG_WITH_OSMESA=1> $<$<BOOL:${CG_WITH_EGL}>:CG_WITH_EGL=1>)
 if(CG_WITH_OSMESA)
   # Only the header: libOSMesa itself is opened at run time (see context_osmesa.cpp).

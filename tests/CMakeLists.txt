@@ -115,6 +115,8 @@ target_link_libraries(test_numeric PRIVATE cg_grader)
 cg_add_catch_test(test_probes_a3)
 target_link_libraries(test_probes_a3 PRIVATE cg_grader)
 add_dependencies(test_probes_a3 cg-grade cg_course_solution cg_course_stubs cg_course_alt_correct)
+cg_add_catch_test(test_fit)
+add_dependencies(test_fit cg_course_solution cg_course_stubs)
 cg_add_catch_test(test_grading)
 add_dependencies(test_grading cg-grade cg_course cg_course_stubs cg_course_solution
   cg_course_segfault_reflection cg_course_hostile_a1 cg_course_alt_correct)

@@ -2,6 +2,12 @@ add_executable(cg-render cg-render/main.cpp)
 target_link_libraries(cg-render PRIVATE cg CLI11::CLI11)
 cg_warnings(cg-render)
 
+# cg-fit: a model fitted to a measured table by Levenberg–Marquardt (cg/fit.h), with an
+# implementation's fitResidual.
+add_executable(cg-fit cg-fit/main.cpp)
+target_link_libraries(cg-fit PRIVATE cg CLI11::CLI11)
+cg_warnings(cg-fit)
+
 # cg-view, the live window (README.md, "The viewer"): GLFW and Dear ImGui, both
 # Debian packages (libglfw3-dev, libimgui-dev). Debian ships ImGui's core as a library but
 # its platform and renderer backends only as example sources; they are compiled from

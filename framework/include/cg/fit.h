@@ -98,6 +98,7 @@ struct FitResult {
     int iterations = 0;
     int evaluations = 0;         // calls of the residual over all cells (guess, Jacobians included)
     double seconds = 0.0;
+    int cellCount = 0;           // the cells fitted (fitCells), also when the fit stopped early
     std::vector<FitCellError> cells;         // empty unless the fit ran to an end with finite values
     std::vector<FitThetaSummary> perThetaI;  // one row per θi node that has cells
 

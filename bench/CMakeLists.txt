@@ -28,6 +28,16 @@ add_executable(bench-raster-vs-gl raster_vs_llvmpipe.cpp)
 target_link_libraries(bench-raster-vs-gl PRIVATE cg CLI11::CLI11)
 cg_warnings(bench-raster-vs-gl)
 
+# The virtual gonioreflectometer's table of a Beckmann surface against Cook-Torrance with
+# the V-cavity G and with Smith's G; and its noise against the rays it traces.
+add_executable(bench-microfacet-vs-measured microfacet_vs_measured.cpp)
+target_link_libraries(bench-microfacet-vs-measured PRIVATE cg CLI11::CLI11)
+target_compile_definitions(bench-microfacet-vs-measured PRIVATE CG_BENCH_DATA_DIR="${CMAKE_SOURCE_DIR}/data")
+cg_warnings(bench-microfacet-vs-measured)
+add_executable(bench-measure-noise measure_noise.cpp)
+target_link_libraries(bench-measure-noise PRIVATE cg CLI11::CLI11)
+cg_warnings(bench-measure-noise)
+
 # Smoke tests: the benchmarks run and print (their figures are read by people, not
 # asserted; these machines are shared and noisy).
 if(BUILD_TESTING)
@@ -36,4 +46,6 @@ if(BUILD_TESTING)
   add_test(NAME "bench-raster runs (quick)" COMMAND bench-raster --quick)
   add_test(NAME "bench-shading runs (quick)" COMMAND bench-shading --quick)
   add_test(NAME "bench-raster-vs-gl runs (quick)" COMMAND bench-raster-vs-gl --quick)
+  add_test(NAME "bench-microfacet-vs-measured runs (quick)" COMMAND bench-microfacet-vs-measured --quick)
+  add_test(NAME "bench-measure-noise runs (quick)" COMMAND bench-measure-noise --quick)
 endif()

@@ -53,6 +53,8 @@ add_library(cg STATIC
   src/environment.cpp
   src/lobe.cpp
   src/brdf_table.cpp
+  src/measure/height_field.cpp
+  src/measure/gonioreflectometer.cpp
   src/fit.cpp
   src/parallel.cpp
   src/raster/pipeline.cpp

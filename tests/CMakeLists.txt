@@ -125,6 +125,9 @@ cg_add_catch_test(test_raster)
 cg_add_catch_test(test_parallel)
 cg_add_catch_test(test_image_explain)
 target_link_libraries(test_image_explain PRIVATE cg_grader)
+# The virtual gonioreflectometer and the .cgbrdf table it writes (cg/measure.h, cg/brdf_table.h).
+cg_add_catch_test(test_measure)
+cg_add_catch_test(test_brdf_table)
 
 # Issue-5 areas, each in its own file (tests/cmake/*.cmake): bad inputs and fuzzing,
 # reports, the staff workflow, hostile submissions, the viewer.

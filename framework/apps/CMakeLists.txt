@@ -8,6 +8,11 @@ add_executable(cg-fit cg-fit/main.cpp)
 target_link_libraries(cg-fit PRIVATE cg CLI11::CLI11)
 cg_warnings(cg-fit)
 
+# cg-measure, the virtual gonioreflectometer (cg/measure.h; data/README.md).
+add_executable(cg-measure cg-measure/main.cpp)
+target_link_libraries(cg-measure PRIVATE cg CLI11::CLI11)
+cg_warnings(cg-measure)
+
 # cg-view, the live window (README.md, "The viewer"): GLFW and Dear ImGui, both
 # Debian packages (libglfw3-dev, libimgui-dev). Debian ships ImGui's core as a library but
 # its platform and renderer backends only as example sources; they are compiled from

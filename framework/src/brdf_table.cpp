@@ -29,7 +29,7 @@ void checkResolution(const std::string& where, int thetaCount, int phiCount) {
         phiCount > MeasuredBrdf::kMaxPhiCount) {
         throw Error(where + ": a table needs 2 to " + std::to_string(MeasuredBrdf::kMaxThetaCount) +
                     " θ nodes and 2 to " + std::to_string(MeasuredBrdf::kMaxPhiCount) + " Δφ nodes, not " +
-                    std::to_string(thetaCount) + " × " + std::to_string(phiCount));
+                    std::to_string(thetaCount) + " × " + std::to_string(phiCount) + " (data/README.md: the format)");
     }
 }
 
@@ -113,11 +113,11 @@ MeasuredBrdf MeasuredBrdf::load(const std::string& path) {
     try {
         meta = nlohmann::json::parse(metaLine);
     } catch (const nlohmann::json::exception& e) {
-        throw Error(location(where, 2) + ": the header is not valid JSON (" + e.what() + ")");
+        throw Error(location(where, 2) + ": the header is not valid JSON (" + e.what() + "; data/README.md describes it)");
     }
     if (!meta.is_object() || !meta.contains("theta_count") || !meta.contains("phi_count") ||
         !meta["theta_count"].is_number_integer() || !meta["phi_count"].is_number_integer()) {
-        throw Error(location(where, 2) + ": the header needs integer \"theta_count\" and \"phi_count\"");
+        throw Error(location(where, 2) + ": the header needs integer \"theta_count\" and \"phi_count\" (data/README.md)");
     }
     const int thetaCount = meta["theta_count"].get<int>(), phiCount = meta["phi_count"].get<int>();
     checkResolution(location(where, 2), thetaCount, phiCount);
@@ -137,7 +137,7 @@ MeasuredBrdf MeasuredBrdf::load(const std::string& path) {
     }
     if (in.peek() != std::char_traits<char>::eof()) {
         throw Error(where + ": has bytes after its last node (expected exactly " + std::to_string(bytes) +
-                    " after the header)");
+                    " after the header; make the table again with cg-measure)");
     }
     for (std::size_t n = 0; n < nodes; ++n) {
         const unsigned char* v = data.data() + n * 12;
@@ -152,7 +152,7 @@ MeasuredBrdf MeasuredBrdf::load(const std::string& path) {
             value.y < 0.0f || value.z < 0.0f) {
             std::ostringstream what;
             what << where << ": byte " << start + static_cast<std::streamoff>(n * 12) << ": node (θi " << i
-                 << ", θo " << j << ", Δφ " << k << ") is not a finite, non-negative value";
+                 << ", θo " << j << ", Δφ " << k << ") is not a finite, non-negative value (make the table again with cg-measure)";
             throw Error(what.str());
         }
         t.set(i, j, k, value, error);

@@ -129,6 +129,54 @@ TEST_CASE("measure: vertical rays hit the facets in proportion to their projecte
     CHECK(hit.point.z == Approx(z).margin(1e-9));
 }
 
+TEST_CASE("measure: at 60° the mean normal of the first hits is that of the cos-weighted visible normals", "[measure]") {
+    // The visible normals of a Beckmann surface seen from ωi (Heitz 2014): density
+    // G1(ωi) · max(0, ωi·n) · D(n) / cos θi, with Smith's G1 = 1 / (1 + Λ(θi)). In slope
+    // space (n ∝ (−p, 1), p Gaussian with per-axis standard deviation m/√2) the mean
+    // normal is G1 / cos θi · E_p[(−p, 1) · max(0, ωi·(−p, 1)) / √(1 + p²)], summed here
+    // on a grid. Smith's masking is exact only for uncorrelated heights, so the random
+    // surface may differ by a little; a ray cast that weighted facets wrongly (by area,
+    // not projected area; or missing masked ones) would differ by far more.
+    const double m = 0.5, thetaI = 60.0 * kPi / 180.0, sigma = m / std::sqrt(2.0);
+    const glm::dvec3 wi(std::sin(thetaI), 0.0, std::cos(thetaI));
+    const double a = 1.0 / (m * std::tan(thetaI));
+    const double lambda = 0.5 * (std::erf(a) - 1.0) + std::exp(-a * a) / (2.0 * a * std::sqrt(kPi));
+    glm::dvec3 expected(0.0);
+    const int steps = 400;
+    const double h = 12.0 * sigma / steps;
+    for (int x = 0; x < steps; ++x) {
+        for (int y = 0; y < steps; ++y) {
+            const double px = -6.0 * sigma + (x + 0.5) * h, py = -6.0 * sigma + (y + 0.5) * h;
+            const double density = std::exp(-(px * px + py * py) / (2.0 * sigma * sigma)) / (2.0 * kPi * sigma * sigma);
+            const double proj = std::max(0.0, wi.z - wi.x * px - wi.y * py);
+            expected += glm::dvec3(-px, -py, 1.0) * proj / std::sqrt(1.0 + px * px + py * py) * density * h * h;
+        }
+    }
+    expected *= 1.0 / (1.0 + lambda) / wi.z;
+
+    const cg::measure::HeightField field(256, m, 4.0, 5);
+    std::mt19937_64 rng(17);
+    std::uniform_real_distribution<double> uniform(0.0, 256.0);
+    // Lit from the four axis directions in turn, each hit's normal turned back to the
+    // frame of ωi: the average is isotropic like the measurement's (which draws the
+    // incident azimuth at random), not biased by the cells' one diagonal.
+    glm::dvec3 mean(0.0);
+    const int rays = 100000;
+    for (int r = 0; r < rays; ++r) {
+        const double c = (r % 4 == 0) - (r % 4 == 2), s = (r % 4 == 1) - (r % 4 == 3);  // cos, sin of r · 90°
+        const glm::dvec3 d(-(c * wi.x), -(s * wi.x), -wi.z);
+        const cg::measure::HeightField::Hit hit = field.intersect({uniform(rng), uniform(rng), field.maxHeight()}, d, -1);
+        REQUIRE(hit.found);
+        const glm::dvec3 n = hit.normal;
+        mean += glm::dvec3(c * n.x + s * n.y, -s * n.x + c * n.y, n.z) / static_cast<double>(rays);
+    }
+    INFO("hits " << mean.x << ", " << mean.y << ", " << mean.z << "; visible normals " << expected.x << ", "
+                 << expected.y << ", " << expected.z);
+    CHECK(mean.x == Approx(expected.x).epsilon(0.03));
+    CHECK(mean.y == Approx(0.0).margin(0.01));
+    CHECK(mean.z == Approx(expected.z).epsilon(0.01));
+}
+
 TEST_CASE("measure: the framework's Fresnel is exact (normal incidence, grazing, no interface, total internal reflection)",
           "[measure]") {
     for (const auto& nk : {std::pair<double, double>{1.5, 0.0}, {0.166, 3.15}, {1.49, 7.82}, {2.41, 0.0}}) {
@@ -201,7 +249,7 @@ TEST_CASE("measure: a Lambertian base under an interface that reflects nothing m
     for (const glm::dvec3& f : curve.value) CHECK(f.x == Approx(0.6 / kPi).epsilon(1e-6));
 }
 
-TEST_CASE("measure: the same seed gives the same table and curve on 1, 2 and 3 threads; another seed does not",
+TEST_CASE("measure: the same seed gives the same table and curve on 1, 2 and 3 threads, another seed does not",
           "[measure]") {
     cg::measure::Sample gold;
     gold.roughness = 0.3;

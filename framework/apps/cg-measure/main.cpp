@@ -20,7 +20,7 @@ namespace {
 glm::dvec3 channels(const std::vector<double>& v, const char* option) {
     if (v.size() == 1) return glm::dvec3(v[0]);
     if (v.size() == 3) return {v[0], v[1], v[2]};
-    throw cg::Error(std::string(option) + " takes one number or three (r,g b), e.g. " + option + " 0.6,0.1,0.1");
+    throw cg::Error(std::string(option) + " takes one number or three (r,g,b), e.g. " + option + " 0.6,0.1,0.1");
 }
 
 std::string presetNames() {

@@ -13,11 +13,14 @@ add_executable(cg-view
   main.cpp
   app.cpp
   display.cpp
+  incidence_panel.cpp
   lobe_plot.cpp
   orbit_camera.cpp
   panel.cpp
   scene_view.cpp
+  sh_panel.cpp
   shader_watch.cpp
+  table_library.cpp
   window.cpp)
 target_link_libraries(cg-view PRIVATE cg cg_imgui_backends CLI11::CLI11)
 cg_warnings(cg-view)

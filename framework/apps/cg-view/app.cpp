@@ -8,6 +8,7 @@
 #include <cmath>
 #include <glm/trigonometric.hpp>
 #include <csignal>
+#include <filesystem>
 #include <cstdio>
 #include <glad/gl.h>
 #include <imgui.h>
@@ -55,7 +56,8 @@ App::App(const Options& options)
       config_(RuntimeConfig::load()),
       loaded_(loadScene(options.scenePath)),
       scene_(loaded_),
-      window_(options.width, options.height, "cg-view: " + displayPath(options.scenePath)) {
+      window_(options.width, options.height, "cg-view: " + displayPath(options.scenePath)),
+      tables_(config_.sourceDir + "/data") {
     impl_ = config_.module(options.impl).name;  // throws, listing the known names
     path_ = options.path == "software" ? RenderPath::Software : RenderPath::GL;
     compare_ = parseCompare(options.compare);
@@ -82,6 +84,26 @@ App::App(const Options& options)
         compareModel_ = nextModel(scene_.materials.front().model, 1);
     }
     showUi_ = !options.noUi;
+    for (const std::string& panel : options.panels) {
+        if (panel == "sh") sh_.open = true;
+        else if (panel == "poi") poi_.open = true;
+        else throw Error("--panel " + panel + ": expected poi or sh");
+    }
+    if (!options.table.empty()) poi_.table = findTable(options.table);
+    if (options.thetaI >= 0.0f) {
+        if (options.thetaI > 89.0f) throw Error("--theta-i " + std::to_string(options.thetaI) + ": expected 0 to 89 degrees");
+        poi_.thetaIDegrees = options.thetaI;
+    }
+    if (!options.fitModel.empty()) poi_.fitModel = parseFitModel(options.fitModel);
+    if (options.shOrder >= 0) {
+        if (options.shOrder > kShMaxOrder) {
+            throw Error("--sh-order " + std::to_string(options.shOrder) + ": expected 0 to " + std::to_string(kShMaxOrder));
+        }
+        sh_.order = options.shOrder;
+    }
+    if (!options.shEnvironment.empty() && !parseShEnvironment(options.shEnvironment, sh_.environment)) {
+        throw Error("--sh-environment " + options.shEnvironment + ": expected sky or sun");
+    }
     resetView();
 
     // Every implementation the panel offers; the watch covers all their shader folders.
@@ -94,6 +116,26 @@ App::App(const Options& options)
     watch_ = std::make_unique<ShaderWatch>(folders);
     std::printf("cg-view: %s on %s\n", displayPath(options.scenePath).c_str(), window_.glDescription().c_str());
     std::fflush(stdout);
+}
+
+// A table by the name of one in data/ ("rough_gold") or by its file; read at once, so
+// that a bad file is named before the window shows anything.
+int App::findTable(const std::string& nameOrPath) {
+    int index = -1;
+    for (size_t i = 0; i < tables_.files().size(); ++i) {
+        if (TableLibrary::name(tables_.files()[i]) == nameOrPath) index = static_cast<int>(i);
+    }
+    if (index < 0) {
+        if (!std::filesystem::is_regular_file(nameOrPath)) {
+            std::string known;
+            for (const std::string& file : tables_.files()) known += (known.empty() ? "" : ", ") + TableLibrary::name(file);
+            throw Error("--table " + nameOrPath + ": no such file, nor a table of data/ (" +
+                        (known.empty() ? std::string("it has none") : known) + ")");
+        }
+        index = tables_.add(nameOrPath);
+    }
+    tables_.table(index);
+    return index;
 }
 
 std::vector<std::string> App::implementationNames() const {
@@ -369,7 +411,10 @@ int App::run() {
         std::vector<View> current = views(fbWidth, fbHeight);
         reloadIfChanged(current);
         drawViews(current, fbWidth, fbHeight);
-        if (showUi_) drawPanel(fbWidth, fbHeight);
+        if (showUi_) {
+            drawPanel(fbWidth, fbHeight);
+            drawA4Panels(fbWidth);
+        }
         drawOverlays(current);
         window_.drawUi();
         ++frame_;

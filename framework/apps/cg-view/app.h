@@ -6,10 +6,13 @@
 #include "cg/scene.h"
 #include "display.h"
 #include "frame_times.h"
+#include "incidence_panel.h"
 #include "lobe_plot.h"
 #include "orbit_camera.h"
 #include "scene_view.h"
+#include "sh_panel.h"
 #include "shader_watch.h"
+#include "table_library.h"
 #include "window.h"
 
 #include <map>
@@ -34,6 +37,12 @@ struct Options {
     int frames = 0;                // > 0: quit after this many frames
     std::string screenshot;        // with frames: the PNG written after the last frame
     bool printFrameTime = false;
+    std::vector<std::string> panels;  // opened at the start: "poi", "sh"
+    int shOrder = -1;                 // the SH panel's order at the start; -1: its default
+    std::string shEnvironment;        // "sky" or "sun"; empty: the sky
+    std::string table;                // a .cgbrdf file or the name of one in data/, shown first
+    float thetaI = -1.0f;             // the plane-of-incidence panel's θi, degrees; < 0: its default
+    std::string fitModel;             // its fitted model: "blinn-phong" or "cook-torrance"
 };
 
 // A signal handler: the frame loop ends after the current frame.
@@ -65,6 +74,8 @@ private:
     void drawViews(std::vector<View>& views, int fbWidth, int fbHeight);
     void drawPanel(int fbWidth, int fbHeight);  // panel.cpp
     void drawPlots();                           // panel.cpp
+    void drawAssignment4();                     // panel.cpp: the buttons that open A4's panels
+    void drawA4Panels(int fbWidth);             // panel.cpp: the panels themselves
     void drawOverlays(const std::vector<View>& views);
 
     // Editing.
@@ -81,6 +92,7 @@ private:
     Implementation& implementation(const std::string& name);
     void report(int side, const std::string& error);
     void saveScreenshot(const std::string& path);
+    int findTable(const std::string& nameOrPath);
 
     Options options_;
     RuntimeConfig config_;
@@ -114,6 +126,9 @@ private:
     ImageTexture spheres_[2];
     std::string plotKey_, plotError_;
     std::vector<LobeCurve> plotCurves_;
+    ShPanel sh_;
+    TableLibrary tables_;
+    IncidencePanel poi_{tables_};  // after impls_: its background fits use their modules
 };
 
 }  // namespace cg::view

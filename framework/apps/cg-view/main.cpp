@@ -39,6 +39,18 @@ int main(int argc, char** argv) {
     cli.add_option("--screenshot", o.screenshot, "with --frames: save the window after the last frame as this PNG");
     cli.add_flag("--print-frame-time,--benchmark", o.printFrameTime,
                  "print the mean and 95th percentile frame time at the end");
+    cli.add_option("--panel", o.panels,
+                   "open a panel at the start (repeatable): poi (a measured table in the plane of incidence, "
+                   "with the fitted and the contract's model: A4T1, A4T2), sh (spherical harmonics, A4T3)")
+        ->check(CLI::IsMember({"poi", "sh"}));
+    cli.add_option("--table", o.table, "the measured table shown first: a name in data/ (rough_gold) or a .cgbrdf file");
+    cli.add_option("--theta-i", o.thetaI, "the plane-of-incidence panel's light angle, 0 to 89 degrees")
+        ->check(CLI::Range(0.0f, 89.0f));
+    cli.add_option("--fit-model", o.fitModel, "the plane-of-incidence panel's fitted model: blinn-phong, cook-torrance")
+        ->check(CLI::IsMember({"blinn-phong", "cook-torrance"}));
+    cli.add_option("--sh-order", o.shOrder, "the SH panel's order at the start, 0 to 8")->check(CLI::Range(0, 8));
+    cli.add_option("--sh-environment", o.shEnvironment, "the SH panel's environment: sky, or sun (the sky and a small sun)")
+        ->check(CLI::IsMember({"sky", "sun"}));
     CLI11_PARSE(cli, argc, argv);
     if (!size.empty() && std::sscanf(size.c_str(), "%dx%d", &o.width, &o.height) != 2) {
         std::fprintf(stderr, "cg-view: --size %s: expected WIDTHxHEIGHT, e.g. 1280x720\n", size.c_str());

@@ -5,6 +5,7 @@
 
 #include "cg/reflection_models.h"
 
+#include <cstdio>
 #include <imgui.h>
 
 namespace cg::view {
@@ -127,6 +128,8 @@ void App::drawPanel(int fbWidth, int fbHeight) {
     ImGui::Separator();
     drawPlots();
     ImGui::Separator();
+    drawAssignment4();
+    ImGui::Separator();
     if (ImGui::CollapsingHeader("keys")) ImGui::TextUnformatted(kKeys);
     ImGui::End();
 }
@@ -184,6 +187,38 @@ void App::drawPlots() {
     for (size_t i = 0; i < plotCurves_.size(); ++i) {
         if (i > 0) ImGui::SameLine();
         ImGui::Image(reinterpret_cast<ImTextureID>(static_cast<intptr_t>(spheres_[i].id())), ImVec2(96, 96));
+    }
+}
+
+// Assignment 4's panels are windows of their own over the views: they need more room
+// than the panel's column.
+void App::drawAssignment4() {
+    ImGui::TextUnformatted("assignment 4:");
+    ImGui::SameLine();
+    ImGui::Checkbox("plane of incidence", &poi_.open);
+    ImGui::SameLine();
+    ImGui::Checkbox("SH", &sh_.open);
+}
+
+void App::drawA4Panels(int fbWidth) {
+    // Side by side over the views, the SH panel at the left (about 360 pixels wide) and
+    // the plane of incidence (about 450) after it, where the views are wide enough.
+    const float scale = ImGui::GetIO().DisplayFramebufferScale.x;
+    const float viewWidth = static_cast<float>(fbWidth - panelWidth(fbWidth)) / scale;
+    const float poiX = sh_.open && viewWidth >= 376.0f + 450.0f ? 376.0f : 8.0f;
+    // A module that does not load: the views say so too; the panel closes rather than
+    // retrying every frame.
+    try {
+        if (poi_.open) poi_.draw(impl_, implementation(impl_).course(), poiX, 28.0f, options_.frames > 0);
+    } catch (const Error& e) {
+        poi_.open = false;
+        std::fprintf(stderr, "cg-view: plane of incidence: %s\n", e.what());
+    }
+    try {
+        if (sh_.open) sh_.draw(impl_, implementation(impl_).course(), 8.0f, 28.0f);
+    } catch (const Error& e) {
+        sh_.open = false;
+        std::fprintf(stderr, "cg-view: spherical harmonics: %s\n", e.what());
     }
 }
 

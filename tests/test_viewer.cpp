@@ -6,6 +6,7 @@
 #include "test_support.h"
 
 #include <chrono>
+#include <glm/glm.hpp>
 #include <thread>
 
 namespace {
@@ -182,6 +183,161 @@ TEST_CASE("cg-view hot reload: a broken save keeps the last good shader, a fixed
     run("kill -TERM $(cat " + quoted(pid) + ")");
     const std::string status = waitFor(rc, "\n", 60);
     CHECK(status == "0\n");
+}
+
+// ---------------------------------------------------------------------------------------
+// Assignment 4's panels: the plane of incidence (a measured table, the fit, the contract's
+// model) and spherical harmonics, opened from the command line. The windows sit at fixed
+// places over the views (the SH panel at the left, the plane of incidence after it), so
+// each test counts pixels inside the panel it opened.
+
+bool haveSolution() {
+    if (implementation() == "solution") return true;
+    WARN("skipped: this tree has no solutions/, so the panels' curves cannot be checked against them");
+    return false;
+}
+
+// A pixel of the screenshot in 8-bit sRGB, as the window showed it.
+glm::ivec3 shown(const cg::Image& image, int x, int y) {
+    const glm::vec3 c = cg::srgbEncode(glm::clamp(image.at(x, y), 0.0f, 1.0f)) * 255.0f + 0.5f;
+    return glm::ivec3(c);
+}
+
+// How many pixels of the rectangle [x0, x1) x [y0, y1) are within `tolerance` of `colour`
+// in every channel (8-bit sRGB).
+int countNear(const cg::Image& image, int x0, int y0, int x1, int y1, glm::ivec3 colour, int tolerance) {
+    int count = 0;
+    for (int y = y0; y < std::min(y1, image.height); ++y) {
+        for (int x = x0; x < std::min(x1, image.width); ++x) {
+            const glm::ivec3 d = glm::abs(shown(image, x, y) - colour);
+            if (d.x <= tolerance && d.y <= tolerance && d.z <= tolerance) ++count;
+        }
+    }
+    return count;
+}
+
+// The sky's blues: blue clearly above red, bright enough not to be the panel's background.
+int countSky(const cg::Image& image, int x0, int y0, int x1, int y1) {
+    int count = 0;
+    for (int y = y0; y < std::min(y1, image.height); ++y) {
+        for (int x = x0; x < std::min(x1, image.width); ++x) {
+            const glm::ivec3 c = shown(image, x, y);
+            if (c.z > 120 && c.z > c.x + 25) ++count;
+        }
+    }
+    return count;
+}
+
+// The number after `label` on the line of `text` that starts with `lineStart`.
+double numberAfter(const std::string& text, const std::string& lineStart, const std::string& label) {
+    const size_t line = text.find(lineStart);
+    REQUIRE(line != std::string::npos);
+    const size_t at = text.find(label, line);
+    REQUIRE(at != std::string::npos);
+    REQUIRE(at < text.find('\n', line));
+    return std::stod(text.substr(at + label.size()));
+}
+
+// The panels' rectangles in a 1280x720 window (the SH panel is about 350 wide, the plane
+// of incidence about 450, each below the title line).
+constexpr int kShLeft = 8, kShRight = 360, kPoiLeft = 376, kPoiRight = 830, kPanelTop = 28, kPanelBottom = 640;
+
+const glm::ivec3 kMeasuredColour(235, 90, 80), kFittedColour(60, 205, 255), kContractColour(120, 220, 120);
+
+TEST_CASE("cg-view's plane-of-incidence panel draws the table, the fitted model and the contract's", "[viewer]") {
+    if (!haveXvfb() || !haveSolution()) return;
+    const std::string dir = cg::test::tempDir("viewer_incidence");
+    const std::string shot = dir + "/view.png";
+    const std::string table = sourcePath("data/rough_gold.cgbrdf");
+    const cg::test::CommandResult r =
+        view(quoted(sourcePath("meshes/scenes/a3_bunny.json")) + " --impl solution --panel sh --panel poi --table " +
+             quoted(table) + " --theta-i 30 --size 1280x720 --frames 3 --screenshot " + quoted(shot));
+    INFO(r.output);
+    REQUIRE(r.exitCode == 0);
+    // The fit ran on the solution's fitResidual and found the sample's roughness again:
+    // cg-measure made rough_gold at m = 0.3 (its header says so).
+    CHECK(contains(r.output, "fit cook-torrance to rough_gold (solution)"));
+    CHECK(contains(r.output, "converged"));
+    CHECK(numberAfter(r.output, "cg-view: fit cook-torrance", ", m ") == Approx(0.3).margin(0.03));
+    const cg::Image image = cg::readPng(shot);
+    REQUIRE(image.width == 1280);
+    // Each of the three curves (and its legend line) is on screen.
+    CHECK(countNear(image, kPoiLeft, kPanelTop, kPoiRight, kPanelBottom, kMeasuredColour, 30) > 150);
+    CHECK(countNear(image, kPoiLeft, kPanelTop, kPoiRight, kPanelBottom, kFittedColour, 25) > 150);
+    CHECK(countNear(image, kPoiLeft, kPanelTop, kPoiRight, kPanelBottom, kContractColour, 30) > 150);
+}
+
+TEST_CASE("cg-view's SH panel: the reconstruction and the irradiance at an order, against brute force", "[viewer]") {
+    if (!haveXvfb() || !haveSolution()) return;
+    const std::string dir = cg::test::tempDir("viewer_sh");
+    struct Case {
+        const char* environment;
+        int order;
+        double maxIrradianceRms;  // percent of the brute force's; what R&H's order-2 claim allows
+    };
+    for (const Case& c : {Case{"sky", 2, 1.0}, Case{"sun", 0, 100.0}, Case{"sun", 8, 1.0}}) {
+        const std::string shot = dir + "/" + c.environment + std::to_string(c.order) + ".png";
+        const cg::test::CommandResult r = view(quoted(sourcePath("meshes/scenes/a3_bunny.json")) +
+                                               " --impl solution --panel sh --sh-environment " + c.environment +
+                                               " --sh-order " + std::to_string(c.order) +
+                                               " --size 1280x720 --frames 3 --screenshot " + quoted(shot));
+        INFO(c.environment << " order " << c.order << ": " << r.output);
+        REQUIRE(r.exitCode == 0);
+        const std::string line = "cg-view: SH " + std::string(c.environment) + ", order " + std::to_string(c.order);
+        const double rms = numberAfter(r.output, line, "irradiance RMS ");
+        CHECK(rms < c.maxIrradianceRms);
+        CHECK(rms > 0.0);  // brute force and SH are two computations: exactly equal would mean one is the other
+        const cg::Image image = cg::readPng(shot);
+        // The environment and its reconstruction: two 160x80 lat-long images, mostly sky
+        // (the sun's order-8 ringing still leaves the sky's blue in the upper half).
+        CHECK(countSky(image, kShLeft, kPanelTop, kShRight, kPanelBottom) > 3000);
+    }
+}
+
+TEST_CASE("cg-view's A4 panels with the stubs: black images, the TODO lines, no crash", "[viewer]") {
+    if (!haveXvfb()) return;
+    const std::string dir = cg::test::tempDir("viewer_a4_stubs");
+    const std::string shot = dir + "/view.png";
+    const cg::test::CommandResult r =
+        view(quoted(sourcePath("meshes/scenes/a3_bunny.json")) + " --impl stubs --panel sh --panel poi --table " +
+             quoted(sourcePath("data/rough_gold.cgbrdf")) + " --sh-order 4 --size 1280x720 --frames 3 --screenshot " +
+             quoted(shot));
+    INFO(r.output);
+    REQUIRE(r.exitCode == 0);
+    CHECK(contains(r.output, "wrote " + shot));
+    // The stubs' zeros: nothing reconstructed, all the irradiance missing, and a fit that
+    // stops at once without parameters to draw.
+    CHECK(contains(r.output, "order 4 (stubs)"));
+    CHECK(numberAfter(r.output, "cg-view: SH sky, order 4", "reconstruction RMS ") == Approx(100.0));
+    CHECK(numberAfter(r.output, "cg-view: SH sky, order 4", "irradiance RMS ") == Approx(100.0));
+    CHECK(contains(r.output, "fit cook-torrance to rough_gold (stubs)"));
+    const cg::Image image = cg::readPng(shot);
+    // The reconstruction (160x80) and the SH sphere (96x96) are exactly black; the
+    // environment and the brute-force sphere, the framework's, are not.
+    CHECK(countNear(image, kShLeft, kPanelTop, kShRight, kPanelBottom, glm::ivec3(0), 0) > 160 * 80 + 96 * 96 - 200);
+    CHECK(countSky(image, kShLeft, kPanelTop, kShRight, kPanelBottom) > 1000);
+    // The TODO lines, in their orange, in both panels (A4T3 in one, A4T1 and A4T2 in the other).
+    CHECK(countNear(image, kShLeft, kPanelTop, kShRight, kPanelBottom, glm::ivec3(255, 150, 90), 20) > 100);
+    CHECK(countNear(image, kPoiLeft, kPanelTop, kPoiRight, kPanelBottom, glm::ivec3(255, 150, 90), 20) > 100);
+    // No fitted curve: the fit has nothing to draw.
+    CHECK(countNear(image, kPoiLeft, kPanelTop, kPoiRight, kPanelBottom, kFittedColour, 25) < 20);
+}
+
+TEST_CASE("cg-view names a bad measured table and exits non-zero", "[viewer]") {
+    if (!haveXvfb()) return;
+    const std::string dir = cg::test::tempDir("viewer_bad_table");
+    const std::string table = dir + "/broken.cgbrdf";
+    cg::test::writeText(table, "CGBRDF 1\nnot json\n");
+    const cg::test::CommandResult r =
+        view(quoted(sourcePath("meshes/scenes/a3_bunny.json")) + " --panel poi --table " + quoted(table) + " --frames 1");
+    INFO(r.output);
+    CHECK(r.exitCode == 1);
+    CHECK(contains(r.output, "broken.cgbrdf:2: "));
+    const cg::test::CommandResult missing =
+        view(quoted(sourcePath("meshes/scenes/a3_bunny.json")) + " --panel poi --table no_such_table --frames 1");
+    INFO(missing.output);
+    CHECK(missing.exitCode == 1);
+    CHECK(contains(missing.output, "--table no_such_table: no such file, nor a table of data/"));
 }
 
 TEST_CASE("cg-view names a missing scene file and exits non-zero, without a window", "[viewer]") {

@@ -1,5 +1,7 @@
-// Headless GL: contexts on OSMesa and EGL, read-back orientation, and the lit sphere
-// of assignment 1 rendered with the solution's shaders.
+// Headless GL: contexts on OSMesa and EGL, read-back orientation, the lit sphere of
+// assignment 1 rendered with the solution's shaders, and a measured table as the 3D
+// texture of assignment 4.
+#include "cg/brdf_table.h"
 #include "cg/gl/context.h"
 #include "cg/gl/renderer.h"
 #include "cg/image_compare.h"
@@ -116,4 +118,44 @@ TEST_CASE("OSMesa and EGL render the same sphere", "[gl]") {
     }
     const cg::ImageComparison cmp = cg::compareImages(egl, osmesa);
     CHECK(cmp.rmse < 1e-3);
+}
+
+TEST_CASE("a measured table uploads as a 3D texture of every node, the i > j half by reciprocity", "[gl]") {
+    if (!needGl()) return;
+    auto context = cg::gl::OffscreenContext::create();
+    const cg::MeasuredBrdf table = cg::MeasuredBrdf::fromFunction(
+        4, 5, [](float ti, float to, float dp) { return glm::vec3(ti, 10.0f * to, 100.0f * dp + ti * to); });
+    const cg::BrdfTable view = table.view();
+    const GLuint texture = cg::gl::uploadBrdfTable(view);
+    glActiveTexture(GL_TEXTURE0 + cg::gl::kBrdfTableUnit);
+    GLint width = 0, height = 0, depth = 0;
+    glGetTexLevelParameteriv(GL_TEXTURE_3D, 0, GL_TEXTURE_WIDTH, &width);
+    glGetTexLevelParameteriv(GL_TEXTURE_3D, 0, GL_TEXTURE_HEIGHT, &height);
+    glGetTexLevelParameteriv(GL_TEXTURE_3D, 0, GL_TEXTURE_DEPTH, &depth);
+    CHECK(width == 5);   // Δφ
+    CHECK(height == 4);  // θo
+    CHECK(depth == 4);   // θi
+    std::vector<float> texels(4 * 4 * 5 * 3);
+    glPixelStorei(GL_PACK_ALIGNMENT, 4);
+    glGetTexImage(GL_TEXTURE_3D, 0, GL_RGB, GL_FLOAT, texels.data());
+    glActiveTexture(GL_TEXTURE0);
+    glDeleteTextures(1, &texture);
+    for (int i = 0; i < 4; ++i) {
+        for (int j = 0; j < 4; ++j) {
+            for (int k = 0; k < 5; ++k) {
+                INFO("node " << i << ", " << j << ", " << k);
+                const size_t at = ((static_cast<size_t>(i) * 4 + j) * 5 + k) * 3;
+                const glm::vec3 texel(texels[at], texels[at + 1], texels[at + 2]);
+                CHECK(texel == table.symmetric(i, j, k));  // finite everywhere: i > j is node (j, i, k)
+            }
+        }
+    }
+}
+
+TEST_CASE("a table under 2 x 2 nodes is refused before it reaches GL", "[gl]") {
+    if (!needGl()) return;
+    auto context = cg::gl::OffscreenContext::create();
+    const glm::vec3 one(1.0f);
+    const cg::BrdfTable tooSmall{1, 2, &one};
+    CHECK_THROWS_WITH(cg::gl::uploadBrdfTable(tooSmall), Contains("it needs at least 2 x 2"));
 }

@@ -4,6 +4,7 @@
 // two programs end to end.
 #include "cg/gl/context.h"
 #include "cg/gl/shader.h"
+#include "cg/reflection_models.h"
 #include "worker/glsl_stage.h"
 #include "test_support.h"
 
@@ -122,17 +123,27 @@ std::string stageError(const Broken& b, const std::string& function) {
     return "";
 }
 
-// The message of the first of the three programs that fails, "" when all compile.
-std::string firstError(const Broken& b) {
+// The message of the first of the three programs that fails, "" when all compile. For
+// measured.glsl, the programs of a material with a measured table: the renderer puts
+// measured.glsl first and defines CG_TABULATED (renderer.cpp).
+std::string firstError(const Broken& b, const std::string& file) {
     const cg::gl::ShaderLibrary library = libraryOf(b);
+    const bool tabulated = file == "measured.glsl";
     // What the renderer defines for a scene with one point light (renderer.cpp).
     const std::string prologue =
         "#define CG_NUM_POINT_LIGHTS 1\n#define CG_POINT_LIGHT_CAPACITY 1\n#define CG_NUM_DIR_LIGHTS 0\n"
-        "#define CG_DIR_LIGHT_CAPACITY 1\n#define CG_MODEL 0\n";
+        "#define CG_DIR_LIGHT_CAPACITY 1\n#define CG_MODEL " +
+        std::to_string(cg::glslModelNumber(tabulated ? cg::ReflectionModel::Tabulated
+                                                                           : cg::ReflectionModel::Lambert)) +
+        (tabulated ? "\n#define CG_TABULATED 1\n" : "\n");
+    const auto assemble = [&](const std::string& name) {
+        if (!tabulated) return library.assemble(name, prologue);
+        return library.assembleText("#include \"measured.glsl\"\n#include \"" + name + "\"\n", name, prologue);
+    };
     for (const char* mode : {"flat", "gouraud", "phong"}) {
         const std::string name = mode;
         try {
-            cg::gl::compileProgram(library.assemble(name + ".vert", prologue), library.assemble(name + ".frag", prologue));
+            cg::gl::compileProgram(assemble(name + ".vert"), assemble(name + ".frag"));
         } catch (const cg::gl::ShaderError& e) {
             return e.what();
         }
@@ -150,7 +161,7 @@ void checkError(const std::string& file, const std::string& kind, const std::str
     }
     auto context = cg::gl::OffscreenContext::create();
     const Broken b = breakFile(file, kind);
-    const std::string message = stageFunction.empty() ? firstError(b) : stageError(b, stageFunction);
+    const std::string message = stageFunction.empty() ? firstError(b, file) : stageError(b, stageFunction);
     INFO(message);
     REQUIRE_FALSE(message.empty());
     CHECK_THAT(message, !Contains("<generated prologue>"));
@@ -199,6 +210,7 @@ CG_GLSL_ERROR_TESTS("gouraud.vert")
 CG_GLSL_ERROR_TESTS("gouraud.frag")
 CG_GLSL_ERROR_TESTS("phong.vert")
 CG_GLSL_ERROR_TESTS("phong.frag")
+CG_GLSL_ERROR_TESTS("measured.glsl")
 
 // The same errors met by cg-grade's GLSL stage tests, where the student's main() is
 // renamed and called from generated code: still at the student's file and line.
@@ -232,7 +244,8 @@ CG_GLSL_STAGE_ERROR_TESTS("phong.frag", "phongFragment")
 
 TEST_CASE("every student shader file of student-files.txt has its error tests here", "[glsl-errors]") {
     const std::set<std::string> tested = {"vectors.glsl", "brdf.glsl",    "shading.glsl", "flat.vert",  "flat.frag",
-                                          "gouraud.vert", "gouraud.frag", "phong.vert",   "phong.frag"};
+                                          "gouraud.vert", "gouraud.frag", "phong.vert",   "phong.frag",
+                                          "measured.glsl"};
     CHECK(studentNames() == tested);
 }
 
@@ -253,7 +266,7 @@ TEST_CASE("a contract function with the wrong parameters is reported at its defi
     REQUIRE(at >= 0);
     ls[static_cast<size_t>(at)] = "vec3 lambert(Material m, vec3 n, vec3 l) {";  // v dropped
     cg::test::writeText(b.dir + "/brdf.glsl", joined(ls));
-    const std::string message = firstError(b);
+    const std::string message = firstError(b, "brdf.glsl");
     INFO(message);
     const std::string first = message.substr(0, message.find('\n'));
     CHECK_THAT(first, Contains("/brdf.glsl:" + std::to_string(at + 1) + ": error: lambert does not take the arguments"));

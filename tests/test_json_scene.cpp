@@ -1,11 +1,13 @@
 // Scene files and the JSON reader behind them: every error names the file and the key
 // path (or the line and column of a syntax error).
+#include "cg/brdf_table.h"
 #include "cg/error.h"
 #include "cg/json_util.h"
 #include "cg/scene.h"
 #include "test_support.h"
 
 #include <catch2/catch.hpp>
+#include <filesystem>
 
 using Catch::Matchers::Contains;
 
@@ -140,7 +142,8 @@ TEST_CASE("transforms compose translate * rotate * scale", "[scene]") {
 TEST_CASE("every model and mode name round-trips", "[scene]") {
     for (auto model : {cg::ReflectionModel::Lambert, cg::ReflectionModel::Phong, cg::ReflectionModel::PhongNormalized,
                        cg::ReflectionModel::BlinnPhong, cg::ReflectionModel::BlinnPhongNormalized,
-                       cg::ReflectionModel::CookTorrance, cg::ReflectionModel::Ward, cg::ReflectionModel::Mirror}) {
+                       cg::ReflectionModel::CookTorrance, cg::ReflectionModel::Ward, cg::ReflectionModel::Tabulated,
+                       cg::ReflectionModel::Mirror}) {
         cg::ReflectionModel back;
         REQUIRE(cg::parseReflectionModel(cg::toString(model), back));
         CHECK(back == model);
@@ -149,5 +152,75 @@ TEST_CASE("every model and mode name round-trips", "[scene]") {
         cg::ShadingMode back;
         REQUIRE(cg::parseShadingMode(cg::toString(mode), back));
         CHECK(back == mode);
+    }
+}
+
+TEST_CASE("a tabulated material reads its table relative to the scene file, once per file", "[scene]") {
+    const std::string dir = cg::test::tempDir("scene-table");
+    const cg::MeasuredBrdf written = cg::MeasuredBrdf::fromFunction(
+        5, 7, [](float ti, float to, float dp) { return glm::vec3(ti + 2.0f * to, dp, 0.25f); });
+    std::filesystem::create_directories(dir + "/tables");
+    written.save(dir + "/tables/t.cgbrdf");
+    const cg::Scene scene = cg::loadScene(sceneFile(
+        dir, R"([{"mesh": "cube", "material": "measured"}, {"mesh": "cube", "material": "again"},
+                 {"mesh": "cube", "material": "red"}])",
+        R"(
+  "materials": {"measured": {"model": "tabulated", "table": "tables/t.cgbrdf", "ka": 0.2},
+                "again": {"model": "tabulated", "table": "tables/../tables/t.cgbrdf"},
+                "red": {"model": "lambert"}},)"));
+    REQUIRE(scene.materials.size() == 3);
+    const auto named = [&](const std::string& name) -> const cg::SceneMaterial& {
+        for (const cg::SceneMaterial& m : scene.materials) {
+            if (m.name == name) return m;
+        }
+        FAIL("no material " << name);
+        return scene.materials[0];
+    };
+    const cg::SceneMaterial& measured = named("measured");
+    CHECK(measured.model == cg::ReflectionModel::Tabulated);
+    REQUIRE(measured.table != nullptr);
+    REQUIRE(measured.params.table == &measured.table->view);  // the pointer the dispatch reads
+    CHECK(measured.params.table->thetaCount == 5);
+    CHECK(measured.params.table->phiCount == 7);
+    CHECK(measured.params.table->node(1, 3, 6) == written.value(1, 3, 6));
+    CHECK(measured.params.ka == glm::vec3(0.2f));
+    CHECK(named("again").table == measured.table);  // one file, loaded once
+    CHECK(named("red").table == nullptr);
+    CHECK(named("red").params.table == nullptr);
+}
+
+TEST_CASE("a tabulated material's table errors name the scene file, the key and what to do", "[scene]") {
+    const std::string dir = cg::test::tempDir("scene-table-errors");
+    cg::MeasuredBrdf::fromFunction(3, 3, [](float, float, float) { return glm::vec3(1.0f); }).save(dir + "/ok.cgbrdf");
+    const auto withMaterial = [&](const std::string& material) {
+        return sceneFile(dir, R"([{"mesh": "cube", "material": "m"}])", "\n  \"materials\": {\"m\": " + material + "},");
+    };
+    const std::string missingKey = errorOf(withMaterial(R"({"model": "tabulated"})"));
+    CHECK_THAT(missingKey, Contains("scene.json: materials.m: a \"tabulated\" material needs \"table\""));
+    const std::string missingFile = errorOf(withMaterial(R"({"model": "tabulated", "table": "none.cgbrdf"})"));
+    CHECK_THAT(missingFile, Contains("scene.json: materials.m.table: table file"));
+    CHECK_THAT(missingFile, Contains("relative to the scene file"));
+    CHECK_THAT(errorOf(withMaterial(R"({"model": "tabulated", "table": "."})")), Contains("is not a file"));
+    CHECK_THAT(errorOf(withMaterial(R"({"model": "lambert", "table": "ok.cgbrdf"})")),
+               Contains("materials.m.table: only a \"tabulated\" material takes a table (this one is \"lambert\")"));
+    // A malformed table's own error (its file and what is wrong) comes through, after the key.
+    cg::test::writeText(dir + "/bad.cgbrdf", "CGBRDF 1\nnot json\n");
+    const std::string malformed = errorOf(withMaterial(R"({"model": "tabulated", "table": "bad.cgbrdf"})"));
+    CHECK_THAT(malformed, Contains("scene.json: materials.m.table: cannot use the table: "));
+    CHECK_THAT(malformed, Contains("bad.cgbrdf"));
+}
+
+TEST_CASE("the assignment 4 scenes load with the bundled tables", "[scene]") {
+    for (const char* name : {"a4_measured_sphere.json", "a4_measured_scene.json"}) {
+        INFO(name);
+        const cg::Scene scene = cg::loadScene(cg::test::sourcePath(std::string("meshes/scenes/") + name));
+        bool tabulated = false;
+        for (const cg::SceneMaterial& m : scene.materials) {
+            if (m.model != cg::ReflectionModel::Tabulated) continue;
+            tabulated = true;
+            REQUIRE(m.params.table != nullptr);
+            CHECK(m.params.table->thetaCount >= 2);
+        }
+        CHECK(tabulated);
     }
 }

@@ -2,6 +2,7 @@
 // material's model to the module's own assignment 2 functions. Its cases are made from
 // the list in cg/reflection_models.h, as cg/brdf_dispatch.glsl is in GLSL.
 #include "cg/brdf.h"
+#include "cg/measured.h"
 #include "cg/reflection_models.h"
 #include "cg/shading.h"
 
@@ -17,6 +18,14 @@ glm::vec3 wardTangent(glm::vec3 n) {
     glm::vec3 t = glm::vec3(0.0f, 1.0f, 0.0f) - n.y * n;
     if (glm::dot(t, t) < 1e-8f) t = glm::vec3(1.0f, 0.0f, 0.0f) - n.x * n;
     return glm::normalize(t);
+}
+
+// The Tabulated form's call (cg/reflection_models.h): the module's tabulatedBrdf on the
+// material's table. A material without one (a probe's, or a scene that named no table)
+// reflects nothing rather than handing the student's function a null table.
+glm::vec3 tabulatedBrdf(const Material& m, glm::vec3 n, glm::vec3 l, glm::vec3 v) {
+    if (m.table == nullptr) return glm::vec3(0.0f);
+    return cg::tabulatedBrdf(*m.table, n, l, v);
 }
 }  // namespace
 

@@ -53,11 +53,16 @@ std::string macroName(const std::string& enumerator) {
 }
 
 std::string dispatchText() {
-    std::vector<GlslRow> branches;
+    // The tabulated models' branches read a table the framework binds only for a material
+    // that has one, through the student's measured.glsl, which the framework includes only
+    // then (defining CG_TABULATED): they come first, their call under that guard, so that
+    // every other program compiles without measured.glsl and the last branch stays the
+    // default.
+    std::vector<GlslRow> tabulated, branches;
     bool needsTangent = false;
     for (const GlslRow& row : kRows) {
         if (!cg::hasGlslBranch(row.form)) continue;
-        branches.push_back(row);
+        (row.form == cg::BrdfForm::Tabulated ? tabulated : branches).push_back(row);
         needsTangent = needsTangent || row.form == cg::BrdfForm::WithTangent;
     }
     std::ostringstream out;
@@ -72,8 +77,8 @@ std::string dispatchText() {
            "// comparison) carries all of them and switches on uReflectionModel.\n"
            "// framework/module_glue/dispatch.cpp is the same in C++.\n"
            "#include \"brdf.glsl\"\n\n";
-    for (const GlslRow& row : branches) {
-        out << "#define " << macroName(row.enumerator) << ' ' << row.number << '\n';
+    for (const GlslRow& row : kRows) {
+        if (cg::hasGlslBranch(row.form)) out << "#define " << macroName(row.enumerator) << ' ' << row.number << '\n';
     }
     if (needsTangent) {
         out << "\n// Ward's tangent: y projected onto the tangent plane (x where n is parallel to y), as in\n"
@@ -84,11 +89,33 @@ std::string dispatchText() {
                "    return normalize(t);\n"
                "}\n";
     }
+    if (!tabulated.empty()) {
+        out << "\n// A measured table's model: your measured.glsl's tabulatedBrdf(n, l, v) reads the table\n"
+               "// the framework binds (cg/brdf_table.glsl), not a field of the material. The framework\n"
+               "// includes measured.glsl and defines CG_TABULATED only for a material with a table.\n"
+               "#ifdef CG_TABULATED\n"
+               "vec3 tabulatedBrdf(Material m, vec3 n, vec3 l, vec3 v) { return tabulatedBrdf(n, l, v); }\n"
+               "#endif\n";
+    }
     out << "\n#if defined(CG_DYNAMIC) && !defined(CG_PROBE)  // the grader's probes declare it in cg/common.glsl\n"
            "uniform int uReflectionModel;\n"
            "#endif\n\n"
            "vec3 evaluateBrdf(Material m, vec3 n, vec3 l, vec3 v) {\n"
            "#ifdef CG_DYNAMIC\n";
+    // Without a table (CG_TABULATED undefined) a tabulated material reflects nothing, as the
+    // C++ evaluateBrdf gives black for a material whose table is null.
+    const auto tabulatedBody = [&out](const GlslRow& row, const char* indent) {
+        out << "#ifdef CG_TABULATED\n"
+            << indent << "return " << row.call << ";\n"
+            << "#else\n"
+            << indent << "return vec3(0.0);\n"
+            << "#endif\n";
+    };
+    for (const GlslRow& row : tabulated) {
+        out << "    if (uReflectionModel == " << macroName(row.enumerator) << ") {\n";
+        tabulatedBody(row, "        ");
+        out << "    }\n";
+    }
     // The last branch takes every other number too, as a default.
     for (size_t i = 0; i < branches.size(); ++i) {
         if (i + 1 < branches.size()) {
@@ -96,6 +123,10 @@ std::string dispatchText() {
         } else {
             out << "    return " << branches[i].call << ";\n";
         }
+    }
+    for (const GlslRow& row : tabulated) {
+        out << "#elif CG_MODEL == " << macroName(row.enumerator) << '\n';
+        tabulatedBody(row, "    ");
     }
     for (size_t i = 0; i < branches.size(); ++i) {
         if (i + 1 < branches.size()) {

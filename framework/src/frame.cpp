@@ -11,6 +11,7 @@ FrameObject frameObject(const Scene& scene, const SceneObject& object) {
     out.normalMatrix = glm::inverseTranspose(glm::mat3(object.modelMatrix));
     out.reflectionModel = material.model;
     out.material = material.params;
+    out.table = material.table;
     out.mirror = material.model == ReflectionModel::Mirror;
     out.shading = out.mirror ? ShadingMode::Phong : object.shading;
     out.mesh = object.mesh;

@@ -1,5 +1,6 @@
 #include "cg/scene.h"
 
+#include "cg/brdf_table.h"
 #include "cg/error.h"
 #include "cg/json_util.h"
 #include "cg/material_presets.h"
@@ -39,8 +40,40 @@ constexpr double kMinEta = 1e-3;
 constexpr double kMaxEta = 1e3;
 constexpr double kMaxK = 1e3;
 
-SceneMaterial readMaterial(const json::Node& node, const std::string& name) {
-    node.allowKeys({"model", "preset", "ka", "kd", "ks", "shininess", "roughness", "eta", "k", "alpha", "comment"});
+// Measured tables (.cgbrdf, cg/brdf_table.h) relative to the scene file's folder, as
+// meshes are; each file is read once however many materials name it.
+class TableCache {
+public:
+    explicit TableCache(std::filesystem::path base) : base_(std::move(base)) {}
+
+    std::shared_ptr<const SceneTable> read(const json::Node& node) {
+        const std::filesystem::path path = (base_ / node.string()).lexically_normal();
+        if (auto it = cache_.find(path.string()); it != cache_.end()) return it->second;
+        if (!std::filesystem::is_regular_file(path)) {
+            node.error("table file " + path.string() +
+                       " does not exist or is not a file (paths are relative to the scene file, e.g. "
+                       "\"../../data/rough_gold.cgbrdf\" from meshes/scenes/)");
+        }
+        auto table = std::make_shared<SceneTable>();
+        table->path = path.string();
+        try {
+            table->brdf = std::make_shared<const MeasuredBrdf>(MeasuredBrdf::load(path.string()));
+        } catch (const Error& e) {
+            node.error(std::string("cannot use the table: ") + e.what());
+        }
+        table->view = table->brdf->view();
+        cache_[path.string()] = table;
+        return table;
+    }
+
+private:
+    std::filesystem::path base_;
+    std::map<std::string, std::shared_ptr<const SceneTable>> cache_;
+};
+
+SceneMaterial readMaterial(const json::Node& node, const std::string& name, TableCache& tables) {
+    node.allowKeys({"model", "preset", "ka", "kd", "ks", "shininess", "roughness", "eta", "k", "alpha", "table",
+                    "comment"});
     SceneMaterial material;
     material.name = name;
     if (node.has("preset")) {
@@ -84,6 +117,18 @@ SceneMaterial readMaterial(const json::Node& node, const std::string& name) {
                 alpha.error("expected two numbers in [0.0001, 1]");
             }
         }
+    }
+    // A measured table is the whole BRDF of a Tabulated material and means nothing to the
+    // others, so each needs the other.
+    if (material.model == ReflectionModel::Tabulated) {
+        if (!node.has("table")) {
+            node.error("a \"tabulated\" material needs \"table\": a .cgbrdf file, relative to the scene file");
+        }
+        material.table = tables.read(node.get("table"));
+        p.table = &material.table->view;
+    } else if (node.has("table")) {
+        node.get("table").error("only a \"tabulated\" material takes a table (this one is \"" +
+                                std::string(toString(material.model)) + "\")");
     }
     return material;
 }
@@ -325,13 +370,14 @@ Scene readScene(const nlohmann::json& document, const std::string& path, const s
     }
 
     std::map<std::string, int> materialIndex;
+    TableCache tables{std::filesystem::path(baseDir)};
     if (root.has("materials")) {
         const json::Node materials = root.get("materials");
         if (!materials.isObject()) materials.error("expected an object of named materials");
         for (auto it = materials.raw().begin(); it != materials.raw().end(); ++it) {
             const json::Node node = materials.get(it.key());
             materialIndex[it.key()] = static_cast<int>(scene.materials.size());
-            scene.materials.push_back(readMaterial(node, it.key()));
+            scene.materials.push_back(readMaterial(node, it.key(), tables));
         }
     }
 
@@ -354,7 +400,7 @@ Scene readScene(const nlohmann::json& document, const std::string& path, const s
             object.material = it->second;
         } else {
             object.material = static_cast<int>(scene.materials.size());
-            scene.materials.push_back(readMaterial(material, object.name));
+            scene.materials.push_back(readMaterial(material, object.name, tables));
         }
         if (node.has("shading")) {
             const json::Node shading = node.get("shading");

@@ -15,8 +15,10 @@
 
 namespace cg {
 
-// The reflection models a material can name. Mirror is assignment 1's demonstration,
-// drawn by the framework (a Lambert base plus the environment seen by reflection()).
+// The reflection models a material can name. Tabulated is assignment 4's measured BRDF
+// (tabulatedBrdf of cg/measured.h, on the material's table). Mirror is assignment 1's
+// demonstration, drawn by the framework (a Lambert base plus the environment seen by
+// reflection()).
 enum class ReflectionModel {
     Lambert,
     Phong,
@@ -25,6 +27,7 @@ enum class ReflectionModel {
     BlinnPhongNormalized,
     CookTorrance,
     Ward,
+    Tabulated,
     Mirror,
 };
 enum class ShadingMode { Flat, Gouraud, Phong };

@@ -21,6 +21,9 @@ struct FrameObject {
     glm::mat3 normalMatrix{1.0f};  // inverse transpose of model's upper 3x3
     ReflectionModel reflectionModel = ReflectionModel::Lambert;
     Material material;
+    // A Tabulated material's table (material.table points into it), held so that the frame
+    // and the GL renderer's texture of it outlive the scene; null for every other model.
+    std::shared_ptr<const SceneTable> table;
     // The mode its stages run in. Assignment 1's mirror is drawn by the framework's own
     // per-pixel stages whatever the scene file says, so it is Phong here.
     ShadingMode shading = ShadingMode::Phong;

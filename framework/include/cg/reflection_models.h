@@ -33,6 +33,7 @@
     X(BlinnPhongNormalized, "blinn-phong-normalized", blinnPhongNormalized, WithDiffuse) \
     X(CookTorrance, "cook-torrance", cookTorrance, Alone)                            \
     X(Ward, "ward", ward, WithTangent)                                               \
+    X(Tabulated, "tabulated", tabulatedBrdf, Tabulated)                              \
     X(Mirror, "mirror", reflection, Mirror)
 
 // f_r of each form for a material m and unit n, l, v, written once for C++ and GLSL
@@ -43,13 +44,18 @@
 #define CG_BRDF_CALL_Alone(function, tangent) function(m, n, l, v)
 #define CG_BRDF_CALL_WithDiffuse(function, tangent) lambert(m, n, l, v) + function(m, n, l, v)
 #define CG_BRDF_CALL_WithTangent(function, tangent) function(m, n, tangent(n), l, v)
+// Assignment 4's measured table: the contract's function takes the table, which is not a
+// number of the material. Each side has a framework overload of the same name taking the
+// material: in C++ (module_glue/dispatch.cpp) it looks the material's table up (black when
+// it has none), in GLSL (cg/brdf_dispatch.glsl) the table bound to uBrdfTable.
+#define CG_BRDF_CALL_Tabulated(function, tangent) function(m, n, l, v)
 // Assignment 1's mirror: the framework draws the mirror part (cg/mirror.frag, the
 // software pipeline) with the student's reflection(); evaluateBrdf gives its Lambert base.
 #define CG_BRDF_CALL_Mirror(function, tangent) lambert(m, n, l, v)
 
 namespace cg {
 
-enum class BrdfForm { Alone, WithDiffuse, WithTangent, Mirror };
+enum class BrdfForm { Alone, WithDiffuse, WithTangent, Tabulated, Mirror };
 
 struct ReflectionModelInfo {
     ReflectionModel model;

@@ -3,6 +3,7 @@
 // (format: meshes/scenes/README.md). Errors name the file and the key path:
 // "meshes/scenes/x.json: objects[2].material.roughness: expected a number > 0, got -1".
 #include "cg/material.h"
+#include "cg/measured.h"
 #include "cg/mesh.h"
 #include "cg/shading.h"
 
@@ -13,8 +14,11 @@
 
 namespace cg {
 
+class MeasuredBrdf;  // cg/brdf_table.h
+
 // Scene-file spellings: "lambert", "phong", "phong-normalized", "blinn-phong",
-// "blinn-phong-normalized", "cook-torrance", "ward", "mirror"; "flat", "gouraud", "phong".
+// "blinn-phong-normalized", "cook-torrance", "ward", "tabulated", "mirror"; "flat",
+// "gouraud", "phong".
 const char* toString(ReflectionModel model);
 const char* toString(ShadingMode mode);
 bool parseReflectionModel(const std::string& text, ReflectionModel& out);
@@ -42,10 +46,21 @@ struct Light {
     glm::vec3 intensity{1.0f};
 };
 
+// A measured table a scene names (a Tabulated material's "table"), loaded once per file.
+// `view` is the contract's view of `brdf` at an address that lives as long as this
+// object: Material::table of every material naming the file points at it, and whoever
+// holds the shared_ptr (the scene, a frame, the GL renderer's texture cache) keeps both.
+struct SceneTable {
+    std::string path;  // the file, as resolved against the scene file's folder
+    std::shared_ptr<const MeasuredBrdf> brdf;
+    BrdfTable view;
+};
+
 struct SceneMaterial {
     std::string name;
     ReflectionModel model = ReflectionModel::Lambert;
-    Material params;
+    Material params;  // params.table is table->view for a Tabulated material, else null
+    std::shared_ptr<const SceneTable> table;
 };
 
 struct SceneObject {
@@ -68,12 +83,12 @@ struct Scene {
     std::vector<SceneObject> objects;
 };
 
-// Reads a scene file; mesh paths are relative to the scene file's folder. Throws
-// cg::Error naming the file and the key path.
+// Reads a scene file; mesh and table paths are relative to the scene file's folder.
+// Throws cg::Error naming the file and the key path.
 Scene loadScene(const std::string& path);
 
 // The same from scene-file text in memory (for tests and fuzzing): messages name
-// `nameForMessages`, and mesh files are looked up relative to `baseDir` (loadScene
+// `nameForMessages`, and mesh and table files are looked up relative to `baseDir` (loadScene
 // passes the scene file's folder). loadScene is reading the file + parseScene.
 Scene parseScene(const std::string& text, const std::string& nameForMessages, const std::string& baseDir);
 

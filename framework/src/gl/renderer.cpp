@@ -75,11 +75,78 @@ struct SceneRenderer::GpuMesh {
     }
 };
 
+struct SceneRenderer::GpuTable {
+    GLuint texture = 0;
+    std::shared_ptr<const SceneTable> keepAlive;
+    ~GpuTable() { glDeleteTextures(1, &texture); }
+};
+
 SceneRenderer::SceneRenderer(ShaderLibrary library, RendererOptions options)
     : library_(std::move(library)), options_(options) {}
 SceneRenderer::~SceneRenderer() = default;
 
 void SceneRenderer::reloadShaders() { programs_.clear(); }
+
+unsigned uploadBrdfTable(const BrdfTable& t, int unit) {
+    if (t.thetaCount < 2 || t.phiCount < 2 || t.values == nullptr) {
+        throw Error("a tabulated material's table has " + std::to_string(t.thetaCount) + " x " +
+                    std::to_string(t.phiCount) + " nodes; it needs at least 2 x 2");
+    }
+    std::vector<float> texels(static_cast<size_t>(t.thetaCount) * t.thetaCount * t.phiCount * 3);
+    size_t at = 0;
+    for (int i = 0; i < t.thetaCount; ++i) {
+        for (int j = 0; j < t.thetaCount; ++j) {
+            for (int k = 0; k < t.phiCount; ++k) {
+                const glm::vec3 v = i <= j ? t.node(i, j, k) : t.node(j, i, k);
+                texels[at++] = v.r;
+                texels[at++] = v.g;
+                texels[at++] = v.b;
+            }
+        }
+    }
+    GLuint texture = 0;
+    glGenTextures(1, &texture);
+    glActiveTexture(GL_TEXTURE0 + unit);
+    glBindTexture(GL_TEXTURE_3D, texture);
+    glPixelStorei(GL_UNPACK_ALIGNMENT, 4);
+    glTexImage3D(GL_TEXTURE_3D, 0, GL_RGB32F, t.phiCount, t.thetaCount, t.thetaCount, 0, GL_RGB, GL_FLOAT,
+                 texels.data());
+    glTexParameteri(GL_TEXTURE_3D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+    glTexParameteri(GL_TEXTURE_3D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+    glTexParameteri(GL_TEXTURE_3D, GL_TEXTURE_MAX_LEVEL, 0);
+    for (GLenum wrap : {GL_TEXTURE_WRAP_S, GL_TEXTURE_WRAP_T, GL_TEXTURE_WRAP_R}) {
+        glTexParameteri(GL_TEXTURE_3D, wrap, GL_CLAMP_TO_EDGE);
+    }
+    glActiveTexture(GL_TEXTURE0);
+    return texture;
+}
+
+void bindBrdfTable(unsigned program, unsigned texture, const BrdfTable& table, int unit) {
+    glActiveTexture(GL_TEXTURE0 + unit);
+    glBindTexture(GL_TEXTURE_3D, texture);
+    glActiveTexture(GL_TEXTURE0);
+    glUniform1i(glGetUniformLocation(program, "uBrdfTable"), unit);
+    glUniform1i(glGetUniformLocation(program, "uBrdfThetaCount"), table.thetaCount);
+    glUniform1i(glGetUniformLocation(program, "uBrdfPhiCount"), table.phiCount);
+}
+
+const SceneRenderer::GpuTable& SceneRenderer::table(const FrameObject& object) {
+    const BrdfTable* source = object.material.table;
+    // Cached by address only while the texture holds the table's owner: a table nobody
+    // owns here (a material made by hand) may be freed and its address reused, so it is
+    // uploaded again for each draw.
+    const bool owned = object.table != nullptr && &object.table->view == source;
+    auto it = tables_.find(source);
+    if (owned && it != tables_.end()) return *it->second;
+    auto gpu = std::make_unique<GpuTable>();
+    gpu->texture = uploadBrdfTable(*source, kBrdfTableUnit);
+    if (!owned) {
+        transientTables_.push_back(std::move(gpu));
+        return *transientTables_.back();
+    }
+    gpu->keepAlive = object.table;
+    return *(tables_[source] = std::move(gpu));
+}
 
 std::vector<TodoHit> SceneRenderer::todos() const {
     std::vector<TodoHit> all;
@@ -121,6 +188,13 @@ void programFiles(const FrameObject& object, std::string& vertex, std::string& f
 // The model's number in cg/brdf_dispatch.glsl.
 int modelNumber(ReflectionModel model) { return glslModelNumber(model); }
 
+// Whether an object reads a measured table: only then is the student's measured.glsl
+// compiled in (CG_TABULATED), so that a scene without one neither pays for it nor needs
+// assignment 4 done.
+bool readsTable(const FrameObject& object) {
+    return !object.mirror && object.reflectionModel == ReflectionModel::Tabulated && object.material.table != nullptr;
+}
+
 }  // namespace
 
 const SceneRenderer::Program& SceneRenderer::program(const Frame& frame, const FrameObject& object) {
@@ -140,11 +214,19 @@ const SceneRenderer::Program& SceneRenderer::program(const Frame& frame, const F
                    capacity + "\n#define CG_NUM_DIR_LIGHTS uDirLightCount\n#define CG_DIR_LIGHT_CAPACITY " + capacity +
                    "\n#define CG_MODEL -1\n";
     }
+    const bool tabulated = readsTable(object);
+    if (tabulated) prologue += "#define CG_TABULATED 1\n";
     const std::string key = vertex + "|" + fragment + "|" + prologue;
     auto it = programs_.find(key);
     if (it != programs_.end()) return *it->second;
-    const ShaderSource vs = library_.assemble(vertex, prologue);
-    const ShaderSource fs = library_.assemble(fragment, prologue);
+    // measured.glsl comes first, so that cg/brdf_dispatch.glsl (through the stage's own
+    // includes) finds tabulatedBrdf defined; each file is included once.
+    const auto assemble = [&](const std::string& name) {
+        if (!tabulated) return library_.assemble(name, prologue);
+        return library_.assembleText("#include \"measured.glsl\"\n#include \"" + name + "\"\n", name, prologue);
+    };
+    const ShaderSource vs = assemble(vertex);
+    const ShaderSource fs = assemble(fragment);
     auto compiled = std::make_unique<Program>();
     compiled->id = compileProgram(vs, fs);
     compiled->todos = vs.todos;
@@ -258,6 +340,7 @@ void SceneRenderer::draw(const Frame& frame) {
         glUniform3fv(p.uniform("uMaterial.eta"), 1, glm::value_ptr(m.eta));
         glUniform3fv(p.uniform("uMaterial.k"), 1, glm::value_ptr(m.k));
         glUniform2fv(p.uniform("uMaterial.alpha"), 1, glm::value_ptr(m.alpha));
+        if (readsTable(object)) bindBrdfTable(p.id, table(object).texture, *m.table, kBrdfTableUnit);
 
         for (size_t i = 0; i < frame.pointLights.size(); ++i) {
             const std::string index = "[" + std::to_string(i) + "]";
@@ -280,6 +363,7 @@ void SceneRenderer::draw(const Frame& frame) {
     }
     glBindVertexArray(0);
     glUseProgram(0);
+    transientTables_.clear();
 }
 
 Image SceneRenderer::render(const Frame& frame) {

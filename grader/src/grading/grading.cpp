@@ -31,7 +31,10 @@ SandboxPolicy sandboxPolicy(const GradeOptions& options, const std::vector<const
     // could otherwise dlopen() and forward its calls to.
     policy.executable.push_back(options.workerPath);
     policy.readable.push_back(options.module.library);
-    for (const char* dir : {"/framework/shaders", "/assignments", "/meshes"}) policy.readable.push_back(c.sourceDir + dir);
+    // data/: the measured tables (.cgbrdf) that scenes of assignment 4 name.
+    for (const char* dir : {"/framework/shaders", "/assignments", "/meshes", "/data"}) {
+        policy.readable.push_back(c.sourceDir + dir);
+    }
     for (const std::string& dir : options.module.shaderDirs) policy.readable.push_back(dir);
     policy.readable.push_back(c.configPath);
     for (const RubricTest* t : tests) {

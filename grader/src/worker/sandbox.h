@@ -37,7 +37,7 @@ struct SandboxPolicy {
     // the toolchain's folders itself and may read no device, /proc or /etc.
     bool systemDefaults = true;
     // For describe(): what it may read and write, in words.
-    std::string readsText = "its program, the module graded, the shaders and the scenes";
+    std::string readsText = "its program, the module graded, the shaders, the scenes and their measured tables";
     std::string writesText = "nothing";
 };
 

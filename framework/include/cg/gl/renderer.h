@@ -9,6 +9,7 @@
 
 #include <map>
 #include <memory>
+#include <vector>
 
 namespace cg::gl {
 
@@ -41,6 +42,18 @@ struct RendererOptions {
 
 inline constexpr int kMaxDynamicLights = 8;
 
+// A measured table (cg::BrdfTable) as the GL_RGB32F 3D texture that cg/brdf_table.glsl
+// reads: every node one texel, x over Δφ (k), y over θo (j), z over θi (i), the table's own
+// order; the i > j half (NaN in the table) filled by reciprocity, so that the trilinear
+// filter never mixes in a NaN; linear filtering, clamped edges, no mipmaps. Needs a current
+// context; the caller deletes the texture. Throws cg::Error for a table under 2 x 2 nodes.
+// The renderer and the grader's A4G1 tests upload with this one function.
+inline constexpr int kBrdfTableUnit = 1;  // its texture unit: unit 0 is left to 2D textures
+unsigned uploadBrdfTable(const BrdfTable& table, int unit = kBrdfTableUnit);
+// Binds `texture` (of `table`) on `unit` and sets the program's uBrdfTable, uBrdfThetaCount
+// and uBrdfPhiCount; the program must be in use.
+void bindBrdfTable(unsigned program, unsigned texture, const BrdfTable& table, int unit = kBrdfTableUnit);
+
 class SceneRenderer {
 public:
     explicit SceneRenderer(ShaderLibrary library, RendererOptions options = {});
@@ -66,13 +79,18 @@ public:
 private:
     struct Program;
     struct GpuMesh;
+    struct GpuTable;
     const Program& program(const Frame& frame, const FrameObject& object);
     const GpuMesh& mesh(const std::shared_ptr<const Mesh>& mesh, bool perTriangle);
+    // A Tabulated object's table as a 3D texture, uploaded once per table.
+    const GpuTable& table(const FrameObject& object);
 
     ShaderLibrary library_;
     RendererOptions options_;
     std::map<std::string, std::unique_ptr<Program>> programs_;
     std::map<std::pair<const Mesh*, bool>, std::unique_ptr<GpuMesh>> meshes_;
+    std::map<const BrdfTable*, std::unique_ptr<GpuTable>> tables_;  // tables a frame object owns
+    std::vector<std::unique_ptr<GpuTable>> transientTables_;       // the others, for one draw
 };
 
 }  // namespace cg::gl

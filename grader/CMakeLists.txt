@@ -13,6 +13,7 @@ add_library(cg_grader STATIC
   src/kinds/image_test.cpp
   src/kinds/image_explain.cpp
   src/kinds/property_test.cpp
+  src/kinds/fit_test.cpp
   src/probes/probes.cpp
   src/probes/probes_a1.cpp
   src/probes/probes_a2.cpp

@@ -17,6 +17,7 @@
 #include <complex>
 #include <limits>
 #include <random>
+#include <utility>
 
 #include <Eigen/Core>
 #include <unsupported/Eigen/NonLinearOptimization>
@@ -262,6 +263,34 @@ FitModel parseFitModel(const std::string& name) {
     throw Error("unknown fit model '" + name + "': use cook-torrance or blinn-phong");
 }
 
+namespace {
+constexpr std::pair<FitOutcome, const char*> kOutcomeNames[] = {
+    {FitOutcome::Converged, "converged"},
+    {FitOutcome::AtPrecisionLimit, "precision_limit"},
+    {FitOutcome::TooManyEvaluations, "too_many_evaluations"},
+    {FitOutcome::BadInput, "bad_input"},
+    {FitOutcome::NonFinite, "non_finite"},
+    {FitOutcome::NotImplemented, "not_implemented"},
+};
+}  // namespace
+
+const char* fitOutcomeName(FitOutcome outcome) {
+    for (const auto& [o, name] : kOutcomeNames) {
+        if (o == outcome) return name;
+    }
+    return "bad_input";
+}
+
+bool parseFitOutcome(const std::string& name, FitOutcome& outcome) {
+    for (const auto& [o, word] : kOutcomeNames) {
+        if (name == word) {
+            outcome = o;
+            return true;
+        }
+    }
+    return false;
+}
+
 std::vector<FitCell> fitCells(const MeasuredBrdf& table, float maxThetaDegrees, int count) {
     std::vector<FitCell> cells;
     const float cut = maxThetaDegrees * kRadiansPerDegree;
@@ -441,6 +470,9 @@ FitResult fitBrdf(const MeasuredBrdf& table, FitModel model, FitResidualFunction
     result.status = describeSolverStatus(status);
 
     // The error per angle, with the model's value recovered from the residual itself.
+    double measuredSquares = 0.0;
+    for (const FitCell& cell : cells) measuredSquares += glm::dot(cell.sample.measured, cell.sample.measured);
+    const float floor = static_cast<float>(0.01 * std::sqrt(measuredSquares / static_cast<double>(cells.size())));
     result.cells.reserve(cells.size());
     for (std::size_t n = 0; n < cells.size(); ++n) {
         FitCellError e;
@@ -450,7 +482,8 @@ FitResult fitBrdf(const MeasuredBrdf& table, FitModel model, FitResidualFunction
         e.fitted = e.cell.sample.measured + res / e.cell.sample.l.z;
         const float measured = glm::length(e.cell.sample.measured);
         const float diff = glm::length(e.fitted - e.cell.sample.measured);
-        e.relativeError = measured > 0.0f ? diff / measured : diff;
+        const float scale = std::max(measured, floor);
+        e.relativeError = scale > 0.0f ? diff / scale : diff;
         result.cells.push_back(e);
     }
     for (const FitCellError& e : result.cells) {

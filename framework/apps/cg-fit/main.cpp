@@ -21,6 +21,16 @@ void printParameters(const char* label, cg::FitModel model, const cg::FitParamet
                 p[4], p[5], model == cg::FitModel::CookTorrance ? "m" : "s", p[6]);
 }
 
+// An RGB triple of the table's header, if it has one there.
+bool readVec3(const nlohmann::json& object, const char* key, glm::vec3& out) {
+    if (!object.is_object() || !object.contains(key) || !object[key].is_array() || object[key].size() != 3) return false;
+    for (int c = 0; c < 3; ++c) {
+        if (!object[key][c].is_number()) return false;
+        out[c] = object[key][c].get<float>();
+    }
+    return true;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -40,8 +50,8 @@ int main(int argc, char** argv) {
     app.add_option("--cells", cells, "use this many cells (a fixed subsample); 0: all under --max-theta")
         ->check(CLI::NonNegativeNumber);
     app.add_option("--preset", preset,
-                   "Cook-Torrance: the Fresnel term's material (eta, k), e.g. gold; default: the table's "
-                   "\"sample\".\"preset\" if it names one, else eta = 1.5, k = 0");
+                   "Cook-Torrance: the Fresnel term's material (eta, k), e.g. gold; default: the eta and k of "
+                   "the table's header (cg-measure writes them), else eta = 1.5, k = 0");
     app.add_option("--synthetic", synthetic,
                    "instead of a file, fit a table made from this model (cook-torrance or blinn-phong) with "
                    "known parameters and --noise")
@@ -73,11 +83,17 @@ int main(int argc, char** argv) {
             table = cg::MeasuredBrdf::load(tablePath);
         }
         std::string presetName = preset;
-        if (presetName.empty() && table.header.contains("sample") && table.header["sample"].is_object() &&
-            table.header["sample"].contains("preset") && table.header["sample"]["preset"].is_string()) {
-            presetName = table.header["sample"]["preset"].get<std::string>();
-        }
-        if (!presetName.empty()) {
+        // A table from cg-measure names the facets' optical constants (data/README.md, "The header").
+        if (presetName.empty() && synthetic.empty()) {
+            const nlohmann::json sample = table.header.is_object() && table.header.contains("sample")
+                                              ? table.header["sample"]
+                                              : nlohmann::json::object();
+            if (readVec3(sample, "eta", options.base.eta) && readVec3(sample, "k", options.base.k)) {
+                const bool named = sample.contains("material") && sample["material"].is_string();
+                presetName = (named ? sample["material"].get<std::string>() : std::string("eta and k")) +
+                             " (from the table's header)";
+            }
+        } else if (!presetName.empty()) {
             const cg::MaterialPreset* p = cg::findMaterialPreset(presetName);
             if (p == nullptr) {
                 std::string names;

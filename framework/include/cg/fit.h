@@ -70,11 +70,20 @@ enum class FitOutcome {
     NotImplemented,     // the residual is 0 for every cell at two different parameter sets
 };
 
+// A word for each outcome, as the worker's answer and the reports carry it: "converged",
+// "precision_limit", "too_many_evaluations", "bad_input", "non_finite", "not_implemented".
+const char* fitOutcomeName(FitOutcome outcome);
+// The outcome of a word fitOutcomeName gives; false for any other word.
+bool parseFitOutcome(const std::string& name, FitOutcome& outcome);
+
 // The fitted model against the table at one cell.
 struct FitCellError {
     FitCell cell;
     glm::vec3 fitted{0.0f};      // the model's f at the fitted parameters (through the residual)
-    float relativeError = 0.0f;  // |fitted − measured| / |measured| (RGB norms); absolute where |measured| = 0
+    // |fitted − measured| / max(|measured|, floor) (RGB norms), the floor 1% of the RMS of
+    // |measured| over the fitted cells: where a table holds (nearly) 0, far from a narrow
+    // lobe, a plain ratio would say nothing but "large".
+    float relativeError = 0.0f;
 };
 
 // The error summed up per θi node.

@@ -65,6 +65,7 @@ TestResult gradeOne(const RubricTest& test, const GradeOptions& options) {
                 case TestKind::Numeric: gradeNumeric(test, options, result); break;
                 case TestKind::Image: gradeImage(test, options, result); break;
                 case TestKind::Property: gradeProperty(test, options, result); break;
+                case TestKind::Fit: gradeFit(test, options, result); break;
             }
         } catch (const std::exception& e) {
             result.status = Status::Error;
@@ -192,7 +193,9 @@ std::vector<BlessOutcome> blessTests(const std::vector<const RubricTest*>& tests
                     outcome.what = BlessOutcome::What::Unchanged;
                     outcome.detail = "a property test needs no reference";
                 } else {
-                    outcome = test.kind == TestKind::Numeric ? blessNumeric(test, options) : blessImage(test, options);
+                    outcome = test.kind == TestKind::Numeric ? blessNumeric(test, options)
+                              : test.kind == TestKind::Fit   ? blessFit(test, options)
+                                                             : blessImage(test, options);
                 }
             } catch (const std::exception& e) {
                 outcome.what = BlessOutcome::What::Failed;

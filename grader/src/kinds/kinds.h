@@ -1,5 +1,6 @@
 #pragma once
 // The kinds of test the rubric knows, each graded and blessed in its own file.
+#include "cg/fit.h"
 #include "grading/options.h"
 #include "grading/result.h"
 #include "rubric/rubric.h"
@@ -16,5 +17,12 @@ BlessOutcome blessImage(const RubricTest& test, const GradeOptions& options);
 
 // property_test.cpp: properties that need no reference (reciprocity, energy, ...).
 void gradeProperty(const RubricTest& test, const GradeOptions& options, TestResult& result);
+
+// fit_test.cpp: a model fitted to a built-in table with the submission's fitResidual,
+// against the solution's fit. The worker makes the same table and options from these.
+void gradeFit(const RubricTest& test, const GradeOptions& options, TestResult& result);
+BlessOutcome blessFit(const RubricTest& test, const GradeOptions& options);
+MeasuredBrdf fitGradingTable(FitModel model);
+FitOptions fitGradingOptions(FitModel model);
 
 }  // namespace cg::grader

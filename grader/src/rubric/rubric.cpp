@@ -8,6 +8,7 @@
 #include <set>
 
 #include "cg/error.h"
+#include "cg/fit.h"
 #include "cg/json_util.h"
 #include "probes/probes.h"
 
@@ -52,7 +53,7 @@ Rubric loadRubric(const std::string& path, const std::string& sourceDir) {
             }
             node.allowKeys({"id", "name", "assignment", "tasks", "kind", "points", "timeout_s", "visibility",
                             "tolerance", "function", "inputs", "count", "seed", "scene", "path", "comment",
-                            "language", "reference", "property", "expect"});
+                            "language", "reference", "property", "expect", "model"});
             t.name = node.string("name", t.id);
             t.assignment = node.string("assignment", t.id.substr(0, t.id.find_first_of("T.")));
             if (node.has("tasks")) {
@@ -125,8 +126,26 @@ Rubric loadRubric(const std::string& path, const std::string& sourceDir) {
                     t.tolerance.rmse = tolerance.number("rmse", t.tolerance.rmse, 0.0, 1.0);
                 }
                 t.reference = (fs::path(rubric.referenceDir) / (t.id + ".png")).string();
+            } else if (kind == "fit") {
+                // A model fitted to the built-in table with the submission's fitResidual
+                // (grader/src/kinds/fit_test.cpp); scored against the solution's fit.
+                t.kind = TestKind::Fit;
+                t.function = "fitResidual";
+                const json::Node model = node.get("model");
+                t.model = model.string();
+                try {
+                    (void)parseFitModel(t.model);
+                } catch (const Error& e) {
+                    model.error(e.what());
+                }
+                if (t.tasks.empty()) t.tasks.push_back("A4T2");
+                if (node.has("tolerance")) {
+                    t.tolerance.rel = tolerance.number("rel", t.tolerance.rel, 0.0, 1.0);
+                    t.tolerance.abs = tolerance.number("abs", t.tolerance.abs, 0.0, 1e6);
+                }
+                t.reference = (fs::path(rubric.referenceDir) / (t.id + ".json")).string();
             } else {
-                node.get("kind").error("expected \"numeric\" or \"image\"");
+                node.get("kind").error("expected \"numeric\", \"property\", \"image\" or \"fit\"");
             }
         } catch (const Error& e) {
             // One bad entry costs only its own test: it is reported, the others run.

@@ -7,7 +7,7 @@
 
 namespace cg::grader {
 
-enum class TestKind { Numeric, Image, Property };
+enum class TestKind { Numeric, Image, Property, Fit };
 
 struct Tolerance {
     // Numeric: |actual - expected| <= abs + rel * |expected|, per component.
@@ -38,6 +38,9 @@ struct RubricTest {
     std::string inputs;            // "random" or "extreme"
     int count = 0;                 // random inputs
     uint64_t seed = 1;
+
+    // Fit tests (function "fitResidual"): the model fitted to the grader's built-in table
+    std::string model;             // "cook-torrance" or "blinn-phong" (cg::parseFitModel)
 
     // Image tests
     std::string scene;             // absolute path

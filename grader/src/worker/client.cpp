@@ -1,9 +1,12 @@
 #include "worker/client.h"
 
 #include "cg/error.h"
+#include "cg/fit.h"
 #include "cg/gl/shader.h"
 #include "common/text.h"
 
+#include <algorithm>
+#include <cmath>
 #include <cstdlib>
 #include <csignal>
 #include <cstring>
@@ -327,6 +330,66 @@ bool evaluate(const std::vector<Batch>& batches, const std::string& language, co
         p += out.size() * sizeof(float);
         run.outputs.push_back(std::move(out));
     }
+    return true;
+}
+
+namespace {
+
+// A number the worker sent, checked: it is untrusted, and NaN travels as null.
+bool finiteNumber(const nlohmann::json& header, const char* key, double& out) {
+    if (!header.contains(key) || !header[key].is_number()) return false;
+    out = header[key].get<double>();
+    return std::isfinite(out);
+}
+
+std::string textField(const nlohmann::json& header, const char* key) {
+    return header.contains(key) && header[key].is_string() ? header[key].get<std::string>() : std::string();
+}
+
+bool parameterList(const nlohmann::json& header, const char* key, std::vector<double>& out) {
+    out.clear();
+    if (!header.contains(key) || !header[key].is_array() || header[key].size() != 7) return false;
+    for (const nlohmann::json& x : header[key]) {
+        if (!x.is_number() || !std::isfinite(x.get<double>())) return false;
+        out.push_back(x.get<double>());
+    }
+    return true;
+}
+
+}  // namespace
+
+bool runFit(const RubricTest& test, const GradeOptions& options, WorkerRun& run, FitAnswer& answer,
+            TestResult& result) {
+    const nlohmann::json request = {{"kind", "fit"}, {"module", options.module.library}, {"model", test.model}};
+    run = runWorker(request, std::string(), test, options);
+    result.output = trimmedOutput(run.child);
+    if (explainBrokenRun(run, test, options, nullptr, result)) return false;
+    const nlohmann::json& h = run.response.header;
+    answer.outcome = textField(h, "outcome");
+    answer.message = textField(h, "message");
+    FitOutcome outcome;
+    const bool ran = answer.outcome != "not_implemented" && answer.outcome != "non_finite" &&
+                     answer.outcome != "bad_input";
+    double iterations = 0, evaluations = 0, cells = 0;
+    const bool wellFormed =
+        textField(h, "status") == "ok" && parseFitOutcome(answer.outcome, outcome) &&
+        (!ran || (parameterList(h, "params", answer.params) && parameterList(h, "initial", answer.initial) &&
+                  finiteNumber(h, "rms_residual", answer.rmsResidual) &&
+                  finiteNumber(h, "initial_rms_residual", answer.initialRmsResidual) &&
+                  finiteNumber(h, "iterations", iterations) && finiteNumber(h, "evaluations", evaluations) &&
+                  finiteNumber(h, "cells", cells)));
+    if (!wellFormed) {
+        result.status = Status::Failed;
+        // The reports escape what came from the worker (common/text.h).
+        result.summary = "the worker's answer to the fit is malformed (status \"" +
+                         textField(h, "status") + "\", outcome \"" + answer.outcome + "\")";
+        return false;
+    }
+    // Counts from an untrusted answer, kept within an int's range before the cast.
+    answer.iterations = static_cast<int>(std::clamp(iterations, 0.0, 1e9));
+    answer.evaluations = static_cast<int>(std::clamp(evaluations, 0.0, 1e9));
+    answer.cells = static_cast<int>(std::clamp(cells, 0.0, 1e9));
+    if (h.contains("per_theta") && h["per_theta"].is_array()) answer.perThetaI = h["per_theta"];
     return true;
 }
 

@@ -54,6 +54,22 @@ WorkerRun runWorker(nlohmann::json request, std::string&& payload, const RubricT
 bool evaluate(const std::vector<Batch>& batches, const std::string& language, const RubricTest& test,
               const GradeOptions& options, WorkerRun& run, TestResult& result);
 
+// What the worker's "fit" request sends back (worker/protocol.h): the fit of the test's
+// model to the built-in table with the module's fitResidual.
+struct FitAnswer {
+    std::string outcome;       // cg::fitOutcomeName: "converged", "not_implemented", ...
+    std::string message;       // the driver's sentence (Eigen's status, or where a NaN came)
+    std::vector<double> initial, params;  // 7 each, physical values (empty if the fit stopped early)
+    double rmsResidual = 0.0, initialRmsResidual = 0.0;
+    int iterations = 0, evaluations = 0, cells = 0;
+    nlohmann::json perThetaI = nlohmann::json::array();  // [θi°, cells, RMS rel. error, max rel. error]
+};
+
+// Fits the test's model (RubricTest::model) in the worker. Returns false, with the
+// result's status and summary filled in, when the run gave no usable answer.
+bool runFit(const RubricTest& test, const GradeOptions& options, WorkerRun& run, FitAnswer& answer,
+            TestResult& result);
+
 // Why a run gave no usable answer; false when it is fine.
 bool explainBrokenRun(const WorkerRun& run, const RubricTest& test, const GradeOptions& options,
                       const std::vector<Batch>* batches, TestResult& result);

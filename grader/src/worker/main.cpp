@@ -5,9 +5,11 @@
 //
 // stdin: the request (JSON). fd 3: the response (grader/src/worker/protocol.h).
 #include "cg/course.h"
+#include "cg/fit.h"
 #include "cg/gl/context.h"
 #include "cg/render.h"
 #include "cg/scene.h"
+#include "kinds/kinds.h"
 #include "probes/probes.h"
 #include "worker/protocol.h"
 #include "worker/glsl.h"
@@ -228,6 +230,35 @@ int runImage(const nlohmann::json& request, const cg::CourseModule& module) {
     return 0;
 }
 
+// The test's model fitted by the framework's Levenberg–Marquardt driver (cg/fit.h) to the
+// grader's built-in table, with the module's fitResidual: the fitted parameters, the
+// residual, the error per θi and the CG_TODOs reached. No payload.
+int runFit(const nlohmann::json& request, const cg::CourseModule& module) {
+    gStage = "fitting";
+    const cg::FitModel model = cg::parseFitModel(request.at("model").get<std::string>());
+    const cg::FitResult fit =
+        cg::fitBrdf(cg::grader::fitGradingTable(model), model, module.api(), cg::grader::fitGradingOptions(model));
+    gStage = "reporting";
+    nlohmann::json perTheta = nlohmann::json::array();
+    for (const cg::FitThetaSummary& row : fit.perThetaI) {
+        perTheta.push_back({row.thetaIDegrees, row.cells, row.rmsRelativeError, row.maxRelativeError});
+    }
+    respond({{"status", "ok"},
+             {"outcome", cg::fitOutcomeName(fit.outcome)},
+             {"solver_status", fit.solverStatus},
+             {"message", fit.status},
+             {"initial", fit.initial},
+             {"params", fit.params},
+             {"initial_rms_residual", fit.initialRmsResidual},
+             {"rms_residual", fit.rmsResidual},
+             {"iterations", fit.iterations},
+             {"evaluations", fit.evaluations},
+             {"cells", fit.cellCount},
+             {"per_theta", perTheta},
+             {"todos", todoJson(module.todos())}});
+    return 0;
+}
+
 }  // namespace
 
 int main() {
@@ -257,6 +288,7 @@ int main() {
         const std::string kind = request.at("kind").get<std::string>();
         if (kind == "numeric") return runNumeric(request, payload, module);
         if (kind == "image") return runImage(request, module);
+        if (kind == "fit") return runFit(request, module);
         respond({{"status", "error"}, {"message", "unknown request kind " + kind}});
         return 2;
     } catch (const std::exception& e) {

@@ -2,6 +2,11 @@
 // The worker (the child that runs student code) reads its request on stdin: one JSON
 // line, then the inputs as binary floats. It sends back on fd 3 one JSON header line,
 // then a binary payload (floats: function values or an RGB image).
+// Request kinds: "numeric" (batches of a contract function's inputs, the values back),
+// "image" (a scene rendered, the RGB floats back) and "fit" (the rubric test's "model"
+// fitted to the built-in table of kinds/fit_test.cpp with the module's fitResidual; the
+// header carries outcome, message, initial and params (7 each), rms_residual,
+// initial_rms_residual, iterations, evaluations, cells, per_theta; no payload).
 // The parent reads it as untrusted data: a response cut short, malformed or of the
 // wrong size is the submission's failure, never the grader's.
 #include <nlohmann/json.hpp>

@@ -323,6 +323,47 @@ TEST_CASE("cg-view's A4 panels with the stubs: black images, the TODO lines, no 
     CHECK(countNear(image, kPoiLeft, kPanelTop, kPoiRight, kPanelBottom, kFittedColour, 25) < 20);
 }
 
+TEST_CASE("cg-view draws a measured material as cg-render does, on both paths", "[viewer]") {
+    if (!haveXvfb() || !haveHeadlessGl() || !haveSolution()) return;
+    const std::string dir = cg::test::tempDir("viewer_tabulated");
+    const std::string scene = sourcePath("meshes/scenes/a4_measured_sphere.json");
+    for (const std::string path : {"gl", "software"}) {
+        const std::string shot = dir + "/view_" + path + ".png";
+        const cg::test::CommandResult r = view(quoted(scene) + " --impl solution --path " + path +
+                                               " --no-ui --size 256x256 --frames 3 --screenshot " + quoted(shot));
+        INFO(r.output);
+        REQUIRE(r.exitCode == 0);
+        requireSame(cg::readPng(shot), offscreen(scene, path, 256, 256, dir + "/render_" + path + ".png"), path);
+    }
+}
+
+// A material switched to "tabulated" without a table of its own gets the one --table
+// names: the bunny is lit (not the black of a material without a table), on both paths.
+TEST_CASE("cg-view switches a material to a measured table of data/", "[viewer]") {
+    if (!haveXvfb() || !haveSolution()) return;
+    const std::string dir = cg::test::tempDir("viewer_switch_tabulated");
+    const std::string shot = dir + "/view.png";
+    const cg::test::CommandResult r =
+        view(quoted(sourcePath("meshes/scenes/a3_bunny.json")) +
+             " --impl solution --model tabulated --table glossy_plastic --compare path --no-ui --size 512x256 "
+             "--frames 3 --screenshot " + quoted(shot));
+    INFO(r.output);
+    REQUIRE(r.exitCode == 0);
+    const cg::Image image = cg::readPng(shot);
+    // glossy_plastic is red (kd 0.6, 0.1, 0.1 under its clear coat): count red pixels per half.
+    for (int half = 0; half < 2; ++half) {
+        int red = 0;
+        for (int y = 0; y < image.height; ++y) {
+            for (int x = half * 256; x < half * 256 + 256; ++x) {
+                const glm::ivec3 c = shown(image, x, y);
+                if (c.x > 90 && c.x > c.y + 40 && c.x > c.z + 40) ++red;
+            }
+        }
+        INFO((half == 0 ? "GL" : "software") << " half: " << red << " red pixels");
+        CHECK(red > 2000);
+    }
+}
+
 TEST_CASE("cg-view names a bad measured table and exits non-zero", "[viewer]") {
     if (!haveXvfb()) return;
     const std::string dir = cg::test::tempDir("viewer_bad_table");

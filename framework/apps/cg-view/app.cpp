@@ -89,7 +89,17 @@ App::App(const Options& options)
         else if (panel == "poi") poi_.open = true;
         else throw Error("--panel " + panel + ": expected poi or sh");
     }
+    // The scene's own tables are offered beside data/'s, and the first of them is what
+    // the plane of incidence shows unless --table says otherwise.
+    int sceneTable = -1;
+    for (const SceneMaterial& m : loaded_.materials) {
+        if (m.table) {
+            const int index = tables_.add(m.table);
+            if (sceneTable < 0) sceneTable = index;
+        }
+    }
     if (!options.table.empty()) poi_.table = findTable(options.table);
+    else if (sceneTable >= 0) poi_.table = sceneTable;
     if (options.thetaI >= 0.0f) {
         if (options.thetaI > 89.0f) throw Error("--theta-i " + std::to_string(options.thetaI) + ": expected 0 to 89 degrees");
         poi_.thetaIDegrees = options.thetaI;
@@ -136,6 +146,28 @@ int App::findTable(const std::string& nameOrPath) {
     }
     tables_.table(index);
     return index;
+}
+
+// A material switched to "tabulated" (the model menu, M, --model, the right view of
+// --compare models) gets the table the plane-of-incidence panel shows, so that it never
+// draws black for want of one; every other model's Material::table is null, as the
+// scene loader leaves it.
+void App::attachTables(Scene& scene) {
+    for (SceneMaterial& m : scene.materials) {
+        if (m.model != ReflectionModel::Tabulated) {
+            m.params.table = nullptr;
+            continue;
+        }
+        if (!m.table && !tables_.files().empty()) {
+            try {
+                m.table = tables_.sceneTable(std::clamp(poi_.table, 0, static_cast<int>(tables_.files().size()) - 1));
+            } catch (const Error& e) {
+                // A broken file in data/: the material stays black, the message says why.
+                report(0, e.what());
+            }
+        }
+        m.params.table = m.table ? &m.table->view : nullptr;
+    }
 }
 
 std::vector<std::string> App::implementationNames() const {
@@ -307,6 +339,7 @@ std::vector<App::View> App::views(int fbWidth, int fbHeight) const {
             right.path = path_ == RenderPath::GL ? RenderPath::Software : RenderPath::GL;
             break;
     }
+    self->attachTables(right.scene);
     right.label = right.impl->name() + " | " + toString(right.path);
     if (compare_ == Compare::Models) {
         views.front().label += std::string(" | ") + (selectedMaterials().empty() ? "" : toString(scene_.materials[static_cast<size_t>(selectedMaterials().front())].model));
@@ -408,6 +441,7 @@ int App::run() {
         handleKeys();
         int fbWidth, fbHeight;
         window_.framebufferSize(fbWidth, fbHeight);
+        attachTables(scene_);
         std::vector<View> current = views(fbWidth, fbHeight);
         reloadIfChanged(current);
         drawViews(current, fbWidth, fbHeight);

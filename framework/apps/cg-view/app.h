@@ -74,6 +74,7 @@ private:
     void drawViews(std::vector<View>& views, int fbWidth, int fbHeight);
     void drawPanel(int fbWidth, int fbHeight);  // panel.cpp
     void drawPlots();                           // panel.cpp
+    bool tableCombo(SceneMaterial& material);  // panel.cpp: a tabulated material's table
     void drawAssignment4();                     // panel.cpp: the buttons that open A4's panels
     void drawA4Panels(int fbWidth);             // panel.cpp: the panels themselves
     void drawOverlays(const std::vector<View>& views);
@@ -93,6 +94,7 @@ private:
     void report(int side, const std::string& error);
     void saveScreenshot(const std::string& path);
     int findTable(const std::string& nameOrPath);
+    void attachTables(Scene& scene);
 
     Options options_;
     RuntimeConfig config_;

@@ -5,6 +5,7 @@
 
 #include "cg/reflection_models.h"
 
+#include <cstdint>
 #include <cstdio>
 #include <imgui.h>
 
@@ -104,6 +105,7 @@ void App::drawPanel(int fbWidth, int fbHeight) {
         // The first selected material is shown; an edit is written to every selected one.
         SceneMaterial edited = scene_.materials[static_cast<size_t>(materials.front())];
         bool changed = modelCombo("model", edited.model);
+        if (edited.model == ReflectionModel::Tabulated) changed |= tableCombo(edited);
         Material& m = edited.params;
         changed |= ImGui::ColorEdit3("kd", &m.kd.x, ImGuiColorEditFlags_Float);
         changed |= ImGui::ColorEdit3("ks", &m.ks.x, ImGuiColorEditFlags_Float);
@@ -118,7 +120,9 @@ void App::drawPanel(int fbWidth, int fbHeight) {
             for (int i : materials) {
                 scene_.materials[static_cast<size_t>(i)].model = edited.model;
                 scene_.materials[static_cast<size_t>(i)].params = m;
+                if (edited.model == ReflectionModel::Tabulated) scene_.materials[static_cast<size_t>(i)].table = edited.table;
             }
+            attachTables(scene_);
         }
     }
     if (ImGui::Button("reset camera and light")) resetView();
@@ -163,6 +167,7 @@ void App::drawPlots() {
                             p.roughness, p.eta.x, p.eta.y, p.eta.z, p.k.x, p.k.y, p.k.z, p.alpha.x, p.alpha.y,
                             scene_.ambient.x, scene_.ambient.y, scene_.ambient.z};
     for (float f : fields) key += "," + std::to_string(f);
+    key += p.table ? "|table " + std::to_string(reinterpret_cast<std::uintptr_t>(p.table)) : "";
     if (key != plotKey_) {
         plotKey_ = key;
         plotCurves_.clear();
@@ -188,6 +193,29 @@ void App::drawPlots() {
         if (i > 0) ImGui::SameLine();
         ImGui::Image(reinterpret_cast<ImTextureID>(static_cast<intptr_t>(spheres_[i].id())), ImVec2(96, 96));
     }
+}
+
+// The measured table of a tabulated material: data/'s files, the scene's and --table's.
+bool App::tableCombo(SceneMaterial& material) {
+    const std::vector<std::string>& files = tables_.files();
+    const int current = material.table ? tables_.find(*material.table) : -1;
+    const std::string shown = current >= 0 ? TableLibrary::name(files[static_cast<size_t>(current)]) : "(none)";
+    bool changed = false;
+    if (ImGui::BeginCombo("table", shown.c_str())) {
+        for (int i = 0; i < static_cast<int>(files.size()); ++i) {
+            if (!ImGui::Selectable(TableLibrary::name(files[static_cast<size_t>(i)]).c_str(), i == current)) continue;
+            try {
+                material.table = tables_.sceneTable(i);
+                material.params.table = &material.table->view;
+                changed = true;
+            } catch (const Error& e) {
+                report(0, e.what());
+            }
+        }
+        ImGui::EndCombo();
+    }
+    if (files.empty()) ImGui::TextDisabled("no tables: data/ has no .cgbrdf file");
+    return changed;
 }
 
 // Assignment 4's panels are windows of their own over the views: they need more room

@@ -6,6 +6,8 @@
 //   cg-view meshes/scenes/a3_bunny.json --compare impl          (staff: submission | solution)
 //   cg-view scene.json --frames 30 --screenshot view.png         (scripted: 30 frames, a PNG)
 //   cg-view scene.json --frames 300 --print-frame-time --no-ui   (frame time)
+//   cg-view meshes/scenes/a4_measured_sphere.json --panel poi --panel sh --sh-order 2
+//                                   (assignment 4: the plane of incidence, SH at order 2)
 #include "app.h"
 
 #include "cg/error.h"

@@ -243,7 +243,7 @@ void App::drawA4Panels(int fbWidth) {
         std::fprintf(stderr, "cg-view: plane of incidence: %s\n", e.what());
     }
     try {
-        if (sh_.open) sh_.draw(impl_, implementation(impl_).course(), 8.0f, 28.0f);
+        if (sh_.open) sh_.draw(impl_, implementation(impl_).course(), 8.0f, 28.0f, options_.frames > 0);
     } catch (const Error& e) {
         sh_.open = false;
         std::fprintf(stderr, "cg-view: spherical harmonics: %s\n", e.what());

@@ -134,19 +134,8 @@ struct ShPanel::Map {
 ShPanel::ShPanel() = default;
 ShPanel::~ShPanel() = default;
 
-const ShPanel::Map& ShPanel::map(ShEnvironment which) {
-    std::unique_ptr<Map>& slot = maps_[static_cast<int>(which)];
-    if (!slot) slot = std::make_unique<Map>(which);
-    return *slot;
-}
-
-const ShResult& ShPanel::result(const std::string& name, const CourseModule& course) {
-    const std::string key = name + "|" + toString(environment) + "|" + std::to_string(order);
-    auto found = results_.find(key);
-    if (found != results_.end()) return found->second;
-
-    const Map& m = map(environment);
-    const CourseApi& api = course.api();
+// One order of one module on one map: what a background job of the panel computes.
+ShResult ShPanel::compute(const Map& m, const CourseApi& api, int order) {
     ShResult r;
     r.coeffs.assign(static_cast<size_t>(shCoefficientCount(order)), glm::vec3(0.0f));
     r.reconstruction = Image(kMapWidth, kMapHeight);
@@ -200,16 +189,53 @@ const ShResult& ShPanel::result(const std::string& name, const CourseModule& cou
     }
     r.irradianceRms = den > 0.0 ? std::sqrt(num / den) : 0.0;
 
-    std::printf("cg-view: SH %s, order %d (%s): shProject %.2f ms, shEvaluate %dx%d %.2f ms, shIrradiance %dx%d "
-                "%.2f ms, brute force %.1f ms; reconstruction RMS %.2f%%, irradiance RMS %.3f%%%s\n",
-                toString(environment), order, name.c_str(), r.projectMs, kMapWidth, kMapHeight, r.evaluateMs,
-                kSphereSize, kSphereSize, r.irradianceMs, m.bruteMs, 100.0 * r.reconstructionRms,
-                100.0 * r.irradianceRms, r.nonFinite > 0 ? ", with NaN or Inf" : "");
-    std::fflush(stdout);
-    return results_.emplace(key, std::move(r)).first->second;
+    return r;
 }
 
-void ShPanel::draw(const std::string& name, const CourseModule& course, float x, float y) {
+void ShPanel::start(const std::string& key, const CourseModule& course) {
+    // On a thread of its own: order 8 costs the solution about a second of shProject and
+    // shEvaluate, and brute force as much again for a new environment; the frames go on
+    // meanwhile. The module outlives the job (the App keeps its modules to the end, and
+    // this panel, destroyed first, waits for the job).
+    pendingKey_ = key;
+    std::shared_ptr<const Map> map = maps_[static_cast<int>(environment)];
+    const ShEnvironment which = environment;
+    const int L = order;
+    const CourseApi* api = &course.api();
+    pending_ = std::async(std::launch::async, [map, which, L, api]() mutable {
+        if (!map) map = std::make_shared<const Map>(which);
+        return Entry{map, compute(*map, *api, L)};
+    });
+}
+
+void ShPanel::collect(bool block) {
+    if (!pending_.valid()) return;
+    if (!block && pending_.wait_for(std::chrono::seconds(0)) != std::future_status::ready) return;
+    try {
+        Entry e = pending_.get();
+        const ShResult& r = e.result;
+        // The key is "module|environment|order".
+        const std::string name = pendingKey_.substr(0, pendingKey_.find('|'));
+        const std::string rest = pendingKey_.substr(name.size() + 1);
+        const std::string env = rest.substr(0, rest.find('|'));
+        const std::string ord = rest.substr(env.size() + 1);
+        std::printf("cg-view: SH %s, order %s (%s): shProject %.2f ms, shEvaluate %dx%d %.2f ms, shIrradiance %dx%d "
+                    "%.2f ms, brute force %.1f ms; reconstruction RMS %.2f%%, irradiance RMS %.3f%%%s\n",
+                    env.c_str(), ord.c_str(), name.c_str(), r.projectMs, kMapWidth, kMapHeight, r.evaluateMs,
+                    kSphereSize, kSphereSize, r.irradianceMs, e.map->bruteMs, 100.0 * r.reconstructionRms,
+                    100.0 * r.irradianceRms, r.nonFinite > 0 ? ", with NaN or Inf" : "");
+        std::fflush(stdout);
+        ShEnvironment which;
+        if (parseShEnvironment(env, which)) maps_[static_cast<int>(which)] = e.map;
+        results_[pendingKey_] = std::move(e);
+        error_.clear();
+    } catch (const std::exception& e) {
+        error_ = e.what();
+        std::fprintf(stderr, "cg-view: spherical harmonics: %s\n", e.what());
+    }
+}
+
+void ShPanel::draw(const std::string& name, const CourseModule& course, float x, float y, bool wait) {
     if (!open) return;
     ImGui::SetNextWindowPos(ImVec2(x, y), ImGuiCond_FirstUseEver);
     if (!ImGui::Begin("spherical harmonics (A4T3)", &open, ImGuiWindowFlags_AlwaysAutoResize)) {
@@ -227,11 +253,26 @@ void ShPanel::draw(const std::string& name, const CourseModule& course, float x,
     ImGui::SameLine();
     ImGui::TextDisabled("%d coefficients", shCoefficientCount(order));
 
-    const Map& m = map(environment);
-    const ShResult& r = result(name, course);
+    // The newest request is started once the one before it is done: dragging the slider
+    // across several orders computes the last, not each one on the way.
     const std::string key = name + "|" + toString(environment) + "|" + std::to_string(order);
-    if (key != shownKey_) {
-        shownKey_ = key;
+    collect(wait);
+    if (results_.find(key) == results_.end() && !pending_.valid()) start(key, course);
+    if (wait) collect(true);
+    const bool ready = results_.find(key) != results_.end();
+    const std::string showKey = ready ? key : shownKey_;
+    auto shown = results_.find(showKey);
+    if (!error_.empty()) ImGui::TextColored(ImVec4(1.0f, 0.45f, 0.4f, 1.0f), "%s", error_.c_str());
+    if (shown == results_.end()) {
+        ImGui::TextDisabled("computing order %d ...", order);
+        ImGui::End();
+        return;
+    }
+    if (!ready) ImGui::TextDisabled("computing order %d ...; showing the last result", order);
+    const Map& m = *shown->second.map;
+    const ShResult& r = shown->second.result;
+    if (showKey != shownKey_) {
+        shownKey_ = showKey;
         envTexture_.upload(m.image);
         reconstructionTexture_.upload(r.reconstruction);
         auto exposed = [&](Image image) {
@@ -251,7 +292,7 @@ void ShPanel::draw(const std::string& name, const CourseModule& course, float x,
     ImGui::EndGroup();
     ImGui::SameLine();
     ImGui::BeginGroup();
-    ImGui::Text("shEvaluate, order %d", order);
+    ImGui::Text("shEvaluate, order %d", static_cast<int>(std::sqrt(static_cast<double>(r.coeffs.size()))) - 1);
     ImGui::Image(texture(reconstructionTexture_), latLong);
     ImGui::EndGroup();
     ImGui::Text("shProject %.2f ms; shEvaluate %.2f ms", r.projectMs, r.evaluateMs);

@@ -8,6 +8,7 @@
 #include "cg/image.h"
 #include "display.h"
 
+#include <future>
 #include <map>
 #include <memory>
 #include <string>
@@ -47,18 +48,28 @@ public:
     ShEnvironment environment = ShEnvironment::Sky;
 
     // Draws the panel's window, when open, at (x, y) the first time, for the module of the
-    // implementation `name`. Recomputes only when the order, the environment or the
-    // module changed, and then prints the figures on stdout (one line, for scripts).
-    void draw(const std::string& name, const CourseModule& course, float x, float y);
+    // implementation `name`. Computes only when the order, the environment or the module
+    // changed, in the background (the last result stays on screen meanwhile), and then
+    // prints the figures on stdout (one line, for scripts). `wait` (scripted runs,
+    // --frames) waits for the computation, so the frame shows its result.
+    void draw(const std::string& name, const CourseModule& course, float x, float y, bool wait);
 
 private:
     struct Map;  // an environment sampled, with its brute-force sphere
-    const Map& map(ShEnvironment which);
-    const ShResult& result(const std::string& name, const CourseModule& course);
+    struct Entry {
+        std::shared_ptr<const Map> map;
+        ShResult result;
+    };
+    static ShResult compute(const Map& map, const CourseApi& api, int order);
+    void start(const std::string& key, const CourseModule& course);
+    void collect(bool block);
 
-    std::unique_ptr<Map> maps_[kShEnvironmentCount];
-    std::map<std::string, ShResult> results_;
-    std::string shownKey_;  // the result the textures hold
+    std::shared_ptr<const Map> maps_[kShEnvironmentCount];
+    std::map<std::string, Entry> results_;  // by module, environment and order
+    std::string pendingKey_;
+    std::future<Entry> pending_;  // one computation at a time
+    std::string error_;           // the last computation threw: why
+    std::string shownKey_;        // the result the textures hold
     ImageTexture envTexture_, reconstructionTexture_, shSphereTexture_, bruteSphereTexture_;
 };
 

@@ -68,22 +68,14 @@ double smithModel(const SampleInfo& s, int c, double thetaI, double thetaO, doub
     return f * d * g / (4.0 * l.z * v.z);
 }
 
-// The node's cell in θ (clipped to [0, π/2]) and in |Δφ| (clipped to [0, π]).
-void cellOf(int j, int count, double range, double& lo, double& hi) {
-    const double step = range / (count - 1);
-    lo = std::max(0.0, (j - 0.5) * step);
-    hi = std::min(range, (j + 0.5) * step);
-}
-
 // The model's average over node (i, j, k)'s cell, weighted by cos θi cos θo: Gauss–
 // Legendre in sin²θi, sin²θo (uniform in projected solid angle) and in Δφ.
 double cellAverage(const Model& f, int c, int i, int j, int k, int thetaCount, int phiCount) {
     static const double x[4] = {-0.8611363115940526, -0.3399810435848563, 0.3399810435848563, 0.8611363115940526};
     static const double w[4] = {0.3478548451374538, 0.6521451548625461, 0.6521451548625461, 0.3478548451374538};
-    double iLo, iHi, oLo, oHi, pLo, pHi;
-    cellOf(i, thetaCount, kHalfPi, iLo, iHi);
-    cellOf(j, thetaCount, kHalfPi, oLo, oHi);
-    cellOf(k, phiCount, kPi, pLo, pHi);
+    const cg::measure::CellRange in = cg::measure::nodeCell(i, thetaCount, kHalfPi);
+    const cg::measure::CellRange out = cg::measure::nodeCell(j, thetaCount, kHalfPi);
+    const cg::measure::CellRange dphi = cg::measure::nodeCell(k, phiCount, kPi);
     auto node = [](double lo, double hi, double t) {  // the angle at Gauss point t of the sin² range
         const double a = std::sin(lo) * std::sin(lo), b = std::sin(hi) * std::sin(hi);
         return std::asin(std::sqrt(0.5 * (a + b) + 0.5 * (b - a) * t));
@@ -92,21 +84,12 @@ double cellAverage(const Model& f, int c, int i, int j, int k, int thetaCount, i
     for (int a = 0; a < 4; ++a) {
         for (int b = 0; b < 4; ++b) {
             for (int p = 0; p < 4; ++p) {
-                const double phi = 0.5 * (pLo + pHi) + 0.5 * (pHi - pLo) * x[p];
-                sum += w[a] * w[b] * w[p] / 8.0 * f(c, node(iLo, iHi, x[a]), node(oLo, oHi, x[b]), phi);
+                const double phi = 0.5 * (dphi.lo + dphi.hi) + 0.5 * (dphi.hi - dphi.lo) * x[p];
+                sum += w[a] * w[b] * w[p] / 8.0 * f(c, node(in.lo, in.hi, x[a]), node(out.lo, out.hi, x[b]), phi);
             }
         }
     }
     return sum;
-}
-
-// ∫ cos θo dω of node (j, k)'s cell, both signs of Δφ.
-double projectedSolidAngle(int j, int k, int thetaCount, int phiCount) {
-    double lo, hi;
-    cellOf(j, thetaCount, kHalfPi, lo, hi);
-    const double phiStep = kPi / (phiCount - 1);
-    return 0.5 * (std::sin(hi) * std::sin(hi) - std::sin(lo) * std::sin(lo)) *
-           ((k == 0 || k == phiCount - 1) ? phiStep : 2.0 * phiStep);
 }
 
 double relative(double model, double measured) { return (model - measured) / measured; }
@@ -227,7 +210,7 @@ void compare(const cg::MeasuredBrdf& t, const SampleInfo& s, const cg::CourseApi
         double a = 0.0, b = 0.0;
         for (int j = 0; j < N; ++j) {
             for (int k = 0; k < P; ++k) {
-                const double omega = projectedSolidAngle(j, k, N, P);
+                const double omega = cg::measure::cellProjectedSolidAngle(j, k, N, P);
                 a += cellAverage(vCavity, c, i, j, k, N, P) * omega;
                 b += cellAverage(smith, c, i, j, k, N, P) * omega;
             }

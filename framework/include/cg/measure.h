@@ -56,6 +56,17 @@ namespace cg::measure {
 // for eta = 1, k = 0; 1 at grazing incidence otherwise.
 double fresnel(double cosTheta, double eta, double k);
 
+// The cell of node `index` of `count` nodes spread over [0, range] (both ends nodes): the
+// node ± half a step, clipped to [0, range]. θ cells: range π/2; Δφ cells: range π.
+struct CellRange {
+    double lo, hi;
+};
+CellRange nodeCell(int index, int count, double range);
+
+// ∫ cos θ dω over outgoing node (j, k)'s cell, both signs of Δφ (the fold through
+// isotropy): what a node's energy is divided by.
+double cellProjectedSolidAngle(int j, int k, int thetaCount, int phiCount);
+
 // What is measured.
 struct Sample {
     double roughness = 0.3;         // Beckmann's m: the height field's 2-D RMS slope

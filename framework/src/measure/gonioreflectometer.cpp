@@ -114,22 +114,6 @@ double foldedDeltaPhi(double phiIn, glm::dvec3 out) {
     return d > kPi ? 2.0 * kPi - d : d;
 }
 
-// The θ range of node j's cell, clipped to [0, π/2].
-void thetaCell(int j, int count, double& lo, double& hi) {
-    const double step = kHalfPi / (count - 1);
-    lo = std::max(0.0, (j - 0.5) * step);
-    hi = std::min(kHalfPi, (j + 0.5) * step);
-}
-
-// ∫ cos θ dω over node (j, k)'s cell, both signs of Δφ (the fold through isotropy).
-double projectedSolidAngle(int j, int k, int thetaCount, int phiCount) {
-    double lo, hi;
-    thetaCell(j, thetaCount, lo, hi);
-    const double phiStep = kPi / (phiCount - 1);
-    const double azimuth = (k == 0 || k == phiCount - 1) ? phiStep : 2.0 * phiStep;
-    return 0.5 * (std::sin(hi) * std::sin(hi) - std::sin(lo) * std::sin(lo)) * azimuth;
-}
-
 int nearestNode(double x, double step, int count) {
     return std::min(count - 1, std::max(0, static_cast<int>(std::floor(x / step + 0.5))));
 }
@@ -156,6 +140,18 @@ struct BatchSums {
 
 }  // namespace
 
+CellRange nodeCell(int index, int count, double range) {
+    const double step = range / (count - 1);
+    return {std::max(0.0, (index - 0.5) * step), std::min(range, (index + 0.5) * step)};
+}
+
+double cellProjectedSolidAngle(int j, int k, int thetaCount, int phiCount) {
+    const CellRange theta = nodeCell(j, thetaCount, kHalfPi);
+    const double phiStep = kPi / (phiCount - 1);
+    const double azimuth = (k == 0 || k == phiCount - 1) ? phiStep : 2.0 * phiStep;
+    return 0.5 * (std::sin(theta.hi) * std::sin(theta.hi) - std::sin(theta.lo) * std::sin(theta.lo)) * azimuth;
+}
+
 double fresnel(double cosTheta, double eta, double k) {
     if (eta == 1.0 && k == 0.0) return 0.0;  // no interface
     const double c = clamp01(cosTheta);
@@ -176,7 +172,7 @@ MeasureResult measureTable(const Sample& sample, const Settings& settings) {
 
     std::vector<double> omega(static_cast<std::size_t>(N) * P);
     for (int j = 0; j < N; ++j) {
-        for (int k = 0; k < P; ++k) omega[j * P + k] = projectedSolidAngle(j, k, N, P);
+        for (int k = 0; k < P; ++k) omega[j * P + k] = cellProjectedSolidAngle(j, k, N, P);
     }
 
     // Every (incident node, batch) pair is a task with its own seed and its own sums.
@@ -188,9 +184,8 @@ MeasureResult measureTable(const Sample& sample, const Settings& settings) {
         s.out.assign(static_cast<std::size_t>(N) * P, glm::dvec3(0.0));
         s.rays = batchRays(settings.raysPerTheta, B, b);
         Rng rng(mixSeed(settings.seed, 0x1000000ull + static_cast<std::uint64_t>(i) * 4096u + static_cast<std::uint64_t>(b)));
-        double lo, hi;
-        thetaCell(i, N, lo, hi);
-        const double s2lo = std::sin(lo) * std::sin(lo), s2hi = std::sin(hi) * std::sin(hi);
+        const CellRange cell = nodeCell(i, N, kHalfPi);
+        const double s2lo = std::sin(cell.lo) * std::sin(cell.lo), s2hi = std::sin(cell.hi) * std::sin(cell.hi);
         const double n = field.size();
         for (long long r = 0; r < s.rays; ++r) {
             // θi with density ∝ cos θ sin θ over the cell: uniform in sin²θ.

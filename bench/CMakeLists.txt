@@ -38,6 +38,19 @@ add_executable(bench-measure-noise measure_noise.cpp)
 target_link_libraries(bench-measure-noise PRIVATE cg CLI11::CLI11)
 cg_warnings(bench-measure-noise)
 
+# Assignment 4: the fit's residual, parameter error and time against the cells it uses; a
+# table's resolution and look-up filter against its error and time; SH order against the
+# irradiance's error and time, next to brute-force quadrature.
+add_executable(bench-fit-cells fit_cells.cpp)
+target_link_libraries(bench-fit-cells PRIVATE cg CLI11::CLI11)
+cg_warnings(bench-fit-cells)
+add_executable(bench-table-lookup table_lookup.cpp)
+target_link_libraries(bench-table-lookup PRIVATE cg CLI11::CLI11)
+cg_warnings(bench-table-lookup)
+add_executable(bench-sh-irradiance sh_irradiance.cpp)
+target_link_libraries(bench-sh-irradiance PRIVATE cg CLI11::CLI11)
+cg_warnings(bench-sh-irradiance)
+
 # Smoke tests: the benchmarks run and print (their figures are read by people, not
 # asserted; these machines are shared and noisy).
 if(BUILD_TESTING)
@@ -46,6 +59,9 @@ if(BUILD_TESTING)
   add_test(NAME "bench-raster runs (quick)" COMMAND bench-raster --quick)
   add_test(NAME "bench-shading runs (quick)" COMMAND bench-shading --quick)
   add_test(NAME "bench-raster-vs-gl runs (quick)" COMMAND bench-raster-vs-gl --quick)
+  add_test(NAME "bench-fit-cells runs (quick)" COMMAND bench-fit-cells --quick)
+  add_test(NAME "bench-table-lookup runs (quick)" COMMAND bench-table-lookup --quick)
+  add_test(NAME "bench-sh-irradiance runs (quick)" COMMAND bench-sh-irradiance --quick)
   add_test(NAME "bench-microfacet-vs-measured runs (quick)" COMMAND bench-microfacet-vs-measured --quick)
   add_test(NAME "bench-measure-noise runs (quick)" COMMAND bench-measure-noise --quick)
 endif()

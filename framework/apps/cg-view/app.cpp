@@ -105,6 +105,9 @@ App::App(const Options& options)
         poi_.thetaIDegrees = options.thetaI;
     }
     if (!options.fitModel.empty()) poi_.fitModel = parseFitModel(options.fitModel);
+    // ImGui measures a window that sizes itself on its first frame and shows it from the
+    // second: a one-frame screenshot would miss the panels.
+    if (options_.frames == 1 && (poi_.open || sh_.open)) options_.frames = 2;
     if (options.shOrder >= 0) {
         if (options.shOrder > kShMaxOrder) {
             throw Error("--sh-order " + std::to_string(options.shOrder) + ": expected 0 to " + std::to_string(kShMaxOrder));

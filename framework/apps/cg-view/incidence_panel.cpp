@@ -82,7 +82,7 @@ SampleModel sampleModel(const MeasuredBrdf& table) {
         std::snprintf(text, sizeof text, "cook-torrance at m = %.3g, ks %s", static_cast<double>(m.roughness),
                       rgbText(m.ks).c_str());
         s.description = text + std::string("\n          eta ") + rgbText(m.eta) + ", k " + rgbText(m.k);
-        if (m.kd != glm::vec3(0.0f)) s.description += ", kd " + rgbText(m.kd);
+        if (m.kd != glm::vec3(0.0f)) s.description += "\n          kd " + rgbText(m.kd) + " (the substrate)";
     }
     s.known = true;
     return s;

@@ -13,6 +13,7 @@ add_library(cg_grader STATIC
   src/kinds/image_test.cpp
   src/kinds/image_explain.cpp
   src/kinds/property_test.cpp
+  src/kinds/property_a4.cpp
   src/kinds/fit_test.cpp
   src/probes/probes.cpp
   src/probes/probes_a1.cpp
@@ -22,6 +23,8 @@ add_library(cg_grader STATIC
   src/probes/probes_a2_fresnel.cpp
   src/probes/probes_a3.cpp
   src/probes/probes_a3_glsl.cpp
+  src/probes/probes_a4.cpp
+  src/probes/probes_a4_sh.cpp
   src/probes/albedo.cpp
   src/probes/lobe.cpp
   src/worker/client.cpp

@@ -30,8 +30,10 @@ TEST_CASE("the solutions score full marks", "[grading]") {
 
 TEST_CASE("a correct implementation written differently loses no points", "[grading]") {
     // tests/submissions/alt_correct: double precision inside, powers by exp/log, G's
-    // terms in another order, the conductor's Fresnel by complex arithmetic, ...
-    const Graded g = grade("alt_correct", "alt-correct", "--only A1,A2");
+    // terms in another order, the conductor's Fresnel by complex arithmetic, the SH basis
+    // as Cartesian polynomials, ...
+    const Graded g = grade("alt_correct", "alt-correct",
+                           "--only A1,A2,A4T1.tableLookup,A4T1.tabulatedBrdf,A4T2.fitResidual,A4T3");
     INFO(g.output);
     REQUIRE(g.exitCode == 0);
     for (const auto& [id, t] : g.byId) {

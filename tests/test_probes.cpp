@@ -17,7 +17,7 @@ using Catch::Matchers::Contains;
 using namespace cg::grader;
 
 TEST_CASE("every probe makes inputs of its own width, and its suspects answer finitely", "[probes]") {
-    REQUIRE(allProbes().size() == 21);
+    REQUIRE(allProbes().size() == 28);  // 21 of assignments 1 to 3, 7 of assignment 4
     for (const Probe& probe : allProbes()) {
         INFO(probe.function);
         Rng rng(3);
@@ -29,6 +29,8 @@ TEST_CASE("every probe makes inputs of its own width, and its suspects answer fi
         std::vector<float> out(static_cast<size_t>(probe.outputWidth));
         for (const Suspect& s : probe.suspects) {
             s.candidate(inputs[7].values.data(), out.data());
+            // A mistake whose answer is NaN (a table node read as stored) says so in its hint.
+            if (std::string(s.hint).find("NaN") != std::string::npos) continue;
             for (float x : out) CHECK(std::isfinite(x));
         }
     }

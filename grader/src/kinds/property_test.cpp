@@ -10,6 +10,7 @@
 #include "cg/math.h"
 #include "kinds/kinds.h"
 #include "kinds/numeric.h"
+#include "kinds/property_a4.h"
 #include "worker/client.h"
 
 #include <cmath>
@@ -375,6 +376,7 @@ bool run(const std::vector<Batch>& batches, const RubricTest& test, const GradeO
 }  // namespace
 
 void gradeProperty(const RubricTest& test, const GradeOptions& options, TestResult& result) {
+    if (gradePropertyA4(test, options, result)) return;  // assignment 4's functions: property_a4.cpp
     const Probe& probe = findProbe(test.function);
     const std::string& property = test.property;
     Verdict verdict;

@@ -1,6 +1,7 @@
 #include "probes/probes.h"
 
 #include "cg/error.h"
+#include "probes/probes_a4.h"
 
 #include <algorithm>
 #include <cstdio>
@@ -131,6 +132,7 @@ const std::vector<Probe>& allProbes() {
         std::vector<Probe> all = assignment1Probes();
         for (Probe& p : assignment2Probes()) all.push_back(std::move(p));
         for (Probe& p : assignment3Probes()) all.push_back(std::move(p));
+        for (Probe& p : assignment4Probes()) all.push_back(std::move(p));
         return all;
     }();
     return probes;

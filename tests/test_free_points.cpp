@@ -68,8 +68,9 @@ TEST_CASE("the stubs without CG_TODO lines score 0 on every test, each saying wh
 }
 
 TEST_CASE("every property test of the stubs without CG_TODO lines says the function returns 0", "[free_points]") {
-    // The property tests are all in assignment 2 and its extension.
-    const cg::test::Graded g = cg::test::grade("stubs_no_todo", "stubs-no-todo-a2", "--only A2");
+    // The property tests are all in assignment 2, its extension and assignment 4's C++.
+    const cg::test::Graded g = cg::test::grade("stubs_no_todo", "stubs-no-todo-a2",
+                                               "--only A2,A4T1.tableLookup,A4T1.tabulatedBrdf,A4T3");
     INFO(g.output);
     REQUIRE(g.exitCode == 0);
     const nlohmann::json rubric = nlohmann::json::parse(cg::test::readText(cg::test::sourcePath("grader/rubric.json")));
@@ -85,7 +86,7 @@ TEST_CASE("every property test of the stubs without CG_TODO lines says the funct
         CHECK_THAT(t["output"].get<std::string>(), Contains(function + " returns 0 at every input tried"));
         CHECK_THAT(t["output"].get<std::string>(), Contains("implement the function first"));
     }
-    // Every property test of the rubric (assignment 2 and its extension).
+    // Every property test of the rubric (assignment 2, its extension and assignment 4).
     CHECK(properties >= 30);
 }
 

@@ -26,6 +26,7 @@ add_library(cg_grader STATIC
   src/probes/probes_a4.cpp
   src/probes/probes_a4_sh.cpp
   src/probes/probes_a4_fit.cpp
+  src/probes/probes_a4_glsl.cpp
   src/probes/albedo.cpp
   src/probes/lobe.cpp
   src/worker/client.cpp

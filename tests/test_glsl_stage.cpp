@@ -1,18 +1,23 @@
 // The GLSL stage harness (grader/src/worker/glsl_stage.h) on hand-made probes: the solution's
 // shading.glsl, flat.vert, gouraud.vert, phong.vert and phong.frag agree with the C++
 // solution on seeded inputs, the stubs report their CG_TODO at file:line, and a compile
-// error in a student's file is reported there.
+// error in a student's file is reported there. Also the function harness's measured
+// tables (worker/glsl.cpp, A4G1): each input's table bound as a 3D texture.
 #include "cg/course.h"
 #include "cg/gl/context.h"
 #include "cg/runtime_config.h"
+#include "probes/probes_a4.h"
+#include "worker/glsl.h"
 #include "worker/glsl_stage.h"
 #include "test_support.h"
 
+#include <algorithm>
 #include <catch2/catch.hpp>
 #include <filesystem>
 #include <glm/glm.hpp>
 #include <glm/gtc/matrix_transform.hpp>
 #include <glm/gtc/type_ptr.hpp>
+#include <set>
 
 using namespace cg::grader;
 using Catch::Matchers::Contains;
@@ -164,13 +169,13 @@ const cg::CourseModule& solution() {
     return module;
 }
 
-void compare(const std::vector<float>& gpu, const std::vector<float>& cpu, int width) {
+// The rubric's tolerance for the GLSL twins: rel 2e-3, abs 1e-5 (A4G1: abs 0.03).
+void compare(const std::vector<float>& gpu, const std::vector<float>& cpu, int width, float abs = 1e-5f) {
     REQUIRE(gpu.size() == cpu.size());
     int bad = 0;
     for (size_t i = 0; i < cpu.size(); ++i) {
         if (std::isnan(cpu[i]) && std::isnan(gpu[i])) continue;
-        // The rubric's tolerance for the GLSL twins: rel 2e-3, abs 1e-5.
-        if (!(std::abs(gpu[i] - cpu[i]) <= 2e-3f * std::abs(cpu[i]) + 1e-5f)) {
+        if (!(std::abs(gpu[i] - cpu[i]) <= 2e-3f * std::abs(cpu[i]) + abs)) {
             if (++bad <= 3) {
                 const size_t input = i / static_cast<size_t>(width);
                 UNSCOPED_INFO("input " << input << " component " << i % static_cast<size_t>(width) << ": GLSL "
@@ -369,4 +374,52 @@ TEST_CASE("a stage shader without main() is told so at its own file, never at th
         CHECK_THAT(message, Contains("/" + p.glslFile + ": error: this shader has no `void main()`"));
         CHECK_THAT(message, !Contains("<grader"));
     }
+}
+
+// A4G1's twin reads the table its input names; the harness draws once per table with it
+// bound as uBrdfTable. The inputs span every built-in table, so a table bound to the wrong
+// inputs, or the same one for all, shows.
+TEST_CASE("the A4G1 twin runs the solution's measured.glsl on each input's own table as the C++ solution does",
+          "[glsl-stage][gl]") {
+    if (!haveGl() || !fs::is_directory(solutionShaders())) return;
+    auto context = cg::gl::OffscreenContext::create();
+    const Probe& p = findProbe("tabulatedBrdf");
+    REQUIRE(p.glslTable != nullptr);
+    REQUIRE(p.glslFile == "measured.glsl");
+    Rng rng(47);
+    std::vector<ProbeInput> inputs = p.random(rng, 400);
+    for (const ProbeInput& in : p.extreme()) inputs.push_back(in);
+    std::vector<float> in, cpu(inputs.size() * 3);
+    std::set<int> tables;
+    for (size_t i = 0; i < inputs.size(); ++i) {
+        in.insert(in.end(), inputs[i].values.begin(), inputs[i].values.end());
+        p.evaluate(solution().api(), inputs[i].values.data(), &cpu[i * 3]);
+        tables.insert(static_cast<int>(inputs[i].values[0]));
+    }
+    CHECK(tables.size() == static_cast<size_t>(a4::kTableCount));
+    std::vector<cg::TodoHit> todos;
+    compare(evaluateGlsl(p, in.data(), inputs.size(), library(solutionShaders()), todos), cpu, 3, 0.03f);
+    CHECK(todos.empty());
+}
+
+TEST_CASE("the A4G1 twin of the stub reports its CG_TODO at its file and line and answers 0", "[glsl-stage][gl]") {
+    if (!haveGl()) return;
+    auto context = cg::gl::OffscreenContext::create();
+    const Probe& p = findProbe("tabulatedBrdf");
+    Rng rng(3);
+    std::vector<float> in;
+    for (const ProbeInput& x : p.random(rng, 8)) in.insert(in.end(), x.values.begin(), x.values.end());
+    std::vector<cg::TodoHit> todos;
+    const std::vector<float> out = evaluateGlsl(p, in.data(), 8, library(""), todos);
+    REQUIRE(out.size() == 8 * 3);
+    for (float x : out) CHECK(x == 0.0f);
+    const std::string stub = cg::test::readText(cg::test::sourcePath("assignments/shaders/measured.glsl"));
+    const size_t at = stub.find("CG_TODO(A4G1)");
+    REQUIRE(at != std::string::npos);
+    const int line = 1 + static_cast<int>(std::count(stub.begin(), stub.begin() + static_cast<long>(at), '\n'));
+    bool found = false;
+    for (const cg::TodoHit& t : todos) {
+        found = found || (t.tag == "A4G1" && fs::path(t.file).filename() == "measured.glsl" && t.line == line);
+    }
+    CHECK(found);
 }

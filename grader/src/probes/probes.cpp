@@ -133,6 +133,7 @@ const std::vector<Probe>& allProbes() {
         for (Probe& p : assignment2Probes()) all.push_back(std::move(p));
         for (Probe& p : assignment3Probes()) all.push_back(std::move(p));
         for (Probe& p : assignment4Probes()) all.push_back(std::move(p));
+        for (Probe& p : all) describeA4GlslTwin(p);  // tabulatedBrdf's GLSL twin: probes_a4_glsl.cpp
         return all;
     }();
     return probes;

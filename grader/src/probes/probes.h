@@ -101,6 +101,10 @@ struct Probe {
     void (*glslInputs)(const float* in, float* out) = nullptr;
     std::vector<GlslOutput> glslOutputs;
     void (*glslAnswer)(float* out) = nullptr;  // one GLSL answer made the probe's output (null: as it is)
+    // Assignment 4's GLSL look-up (A4G1) reads a measured table as a 3D texture: the table
+    // an input names (null: the twin reads none). The worker binds each distinct table
+    // as uBrdfTable (cg/brdf_table.glsl) and draws once per table (worker/glsl.cpp).
+    BrdfTable (*glslTable)(const float* input) = nullptr;
     // The contract functions it calls: when their tests fail, its failure may be theirs.
     std::vector<std::string> dependsOn;
     // Whether a shown field is printed for this input (`input`: its first float; null:
@@ -125,6 +129,8 @@ std::vector<Probe> assignment3Probes();
 // The GLSL twin of an assignment 3 probe, by its function (probes_a3_glsl.cpp); others
 // are left as they are.
 void describeA3GlslTwin(Probe& probe);
+// The same for assignment 4's tabulatedBrdf (probes_a4_glsl.cpp: A4G1, measured.glsl).
+void describeA4GlslTwin(Probe& probe);
 
 // A Material as probe inputs: the fields of cg::Material in order (19 floats), named
 // `prefix` + member ("m.kd" for a BRDF's argument m, "u.material.kd" in assignment 3's

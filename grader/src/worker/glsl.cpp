@@ -1,6 +1,7 @@
 #include "worker/glsl.h"
 
 #include "cg/error.h"
+#include "cg/gl/renderer.h"
 #include "worker/glsl_stage.h"
 
 #include <glad/gl.h>
@@ -69,16 +70,47 @@ std::vector<float> evaluateGlsl(const Probe& probe, const float* inputs, size_t 
     GLuint texture = uploadGlslInputs(inputs, floats);
 
     // Outputs: one fragment an input.
-    GlslTarget target = makeGlslTarget(count);
     GLuint vao = 0;
     glUseProgram(program);
-    glBindTexture(GL_TEXTURE_2D, texture);
     glUniform1i(glGetUniformLocation(program, "uInputs"), 0);
     glUniform1i(glGetUniformLocation(program, "uCount"), static_cast<GLint>(count));
     glGenVertexArrays(1, &vao);
     glBindVertexArray(vao);
-    glDrawArrays(GL_TRIANGLES, 0, 3);
-    std::vector<float> out = readGlslTarget(target, count, probe.outputWidth);
+    const auto draw = [&] {
+        GlslTarget target = makeGlslTarget(count);
+        // Making the target binds its colour texture on unit 0, where the inputs are read.
+        glActiveTexture(GL_TEXTURE0);
+        glBindTexture(GL_TEXTURE_2D, texture);
+        glDrawArrays(GL_TRIANGLES, 0, 3);
+        return readGlslTarget(target, count, probe.outputWidth);
+    };
+    std::vector<float> out;
+    if (!probe.glslTable) {
+        out = draw();
+    } else {
+        // A texture per table the inputs name: one draw with each bound, keeping the answers
+        // of the inputs that name it (a handful of built-in tables, so a few draws).
+        const size_t in = static_cast<size_t>(probe.inputWidth()), width = static_cast<size_t>(probe.outputWidth);
+        std::vector<BrdfTable> tables(count);
+        for (size_t i = 0; i < count; ++i) tables[i] = probe.glslTable(inputs + i * in);
+        out.assign(count * width, 0.0f);
+        std::vector<bool> done(count, false);
+        for (size_t first = 0; first < count; ++first) {
+            if (done[first]) continue;
+            const BrdfTable& table = tables[first];
+            const GLuint brdf = gl::uploadBrdfTable(table);
+            gl::bindBrdfTable(program, brdf, table);
+            const std::vector<float> answers = draw();
+            glDeleteTextures(1, &brdf);
+            for (size_t i = first; i < count; ++i) {
+                if (done[i] || tables[i].values != table.values) continue;
+                std::copy(answers.begin() + static_cast<std::ptrdiff_t>(i * width),
+                          answers.begin() + static_cast<std::ptrdiff_t>((i + 1) * width),
+                          out.begin() + static_cast<std::ptrdiff_t>(i * width));
+                done[i] = true;
+            }
+        }
+    }
     glDeleteVertexArrays(1, &vao);
     glDeleteTextures(1, &texture);
     glDeleteProgram(program);

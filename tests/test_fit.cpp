@@ -138,13 +138,13 @@ TEST_CASE("a residual that returns NaN stops the fit with a status that says whe
     CHECK(searched.outcome == cg::FitOutcome::NonFinite);
 }
 
-TEST_CASE("the stub's residual of 0 is reported as not implemented, with its TODO") {
+TEST_CASE("the stub's residual of 0 stops the fit as not implemented, with its TODO") {
     const cg::CourseModule stubs = loadModule("stubs");
     stubs.resetTodos();
     const cg::MeasuredBrdf table = cg::syntheticFitTable(cg::FitModel::BlinnPhongNormalized, goldLike(), 13, 19);
     const cg::FitResult fit = cg::fitBrdf(table, cg::FitModel::BlinnPhongNormalized, stubs.api());
     CHECK(fit.outcome == cg::FitOutcome::NotImplemented);
-    CHECK_THAT(fit.status, Catch::Contains("not implemented"));
+    CHECK_THAT(fit.status, Catch::Contains("fitResidual returns 0 at every cell"));
     const std::vector<cg::TodoHit> todos = stubs.todos();
     REQUIRE(todos.size() == 1);
     CHECK(todos[0].tag == "A4T2");

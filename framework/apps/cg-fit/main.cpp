@@ -119,7 +119,8 @@ int main(int argc, char** argv) {
                                 model == cg::FitModel::CookTorrance ? truth.roughness : truth.shininess};
             printParameters("truth:", model, t);
         }
-        if (fit.outcome != cg::FitOutcome::NotImplemented && fit.outcome != cg::FitOutcome::NonFinite) {
+        if (fit.outcome != cg::FitOutcome::NotImplemented && fit.outcome != cg::FitOutcome::NonFinite &&
+            fit.outcome != cg::FitOutcome::BadInput) {
             printParameters("start:", model, fit.initial);
             printParameters("fitted:", model, fit.params);
             std::printf("residual: RMS %.4g (start %.4g), %d iterations, %d evaluations, %.3f s\n", fit.rmsResidual,

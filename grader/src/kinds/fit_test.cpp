@@ -186,7 +186,8 @@ void gradeFit(const RubricTest& test, const GradeOptions& options, TestResult& r
                          number(reference.rmsResidual) +
                          (larger ? " (is each cell weighted by cos θi = l.z? without it the grazing cells count "
                                    "too much)"
-                                 : " (is the cos θi weight applied once, not twice? is the residual scaled?)");
+                                 : " (is the weight cos θi = l.z, once: not the viewer's cos θo = v.z, not "
+                                   "cos² θi? is the residual scaled?)");
     } else {
         result.status = Status::Passed;
         result.summary = fitted + ": the solution's parameters and residual, within " +

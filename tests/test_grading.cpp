@@ -33,7 +33,7 @@ TEST_CASE("a correct implementation written differently loses no points", "[grad
     // terms in another order, the conductor's Fresnel by complex arithmetic, the SH basis
     // as Cartesian polynomials, ...
     const Graded g = grade("alt_correct", "alt-correct",
-                           "--only A1,A2,A4T1.tableLookup,A4T1.tabulatedBrdf,A4T2.fitResidual,A4T3");
+                           "--only A1,A2,A4T1.tableLookup,A4T1.tabulatedBrdf,A4T2.fitResidual,A4T3,A4G1,A4T1.image");
     INFO(g.output);
     REQUIRE(g.exitCode == 0);
     for (const auto& [id, t] : g.byId) {

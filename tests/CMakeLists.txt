@@ -118,6 +118,7 @@ add_dependencies(test_probes_a3 cg-grade cg_course_solution cg_course_stubs cg_c
 cg_add_catch_test(test_probes_a4)
 target_link_libraries(test_probes_a4 PRIVATE cg_grader)
 cg_add_catch_test(test_fit)
+target_link_libraries(test_fit PRIVATE cg_grader)
 add_dependencies(test_fit cg_course_solution cg_course_stubs)
 cg_add_catch_test(test_grading)
 add_dependencies(test_grading cg-grade cg_course cg_course_stubs cg_course_solution

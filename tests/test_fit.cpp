@@ -5,6 +5,9 @@
 #include "cg/fit.h"
 #include "cg/material_presets.h"
 #include "cg/runtime_config.h"
+#include "kinds/kinds.h"
+#include "rubric/rubric.h"
+#include "test_support.h"
 
 #include <catch2/catch.hpp>
 #include <cmath>
@@ -165,4 +168,48 @@ TEST_CASE("the fit is deterministic") {
     const cg::MeasuredBrdf again = cg::syntheticFitTable(cg::FitModel::BlinnPhongNormalized, m, 13, 19, 0.05f, 11);
     REQUIRE(again.values().size() == table.values().size());
     CHECK(std::memcmp(again.values().data(), table.values().data(), table.values().size() * sizeof(glm::vec3)) == 0);
+}
+
+TEST_CASE("fit tests parse from the rubric, and a bad model is reported with the test", "[rubric]") {
+    const std::string dir = cg::test::tempDir("rubric-fit");
+    cg::test::writeText(dir + "/rubric.json", R"({"tests": [
+      {"id": "A4T2.fit.cook_torrance", "kind": "fit", "model": "cook-torrance", "points": 1, "tolerance": {"rel": 0.01, "abs": 0.002}},
+      {"id": "bad.model", "kind": "fit", "model": "phong", "points": 1},
+      {"id": "bad.nomodel", "kind": "fit", "points": 1}
+    ]})");
+    const cg::grader::Rubric rubric = cg::grader::loadRubric(dir + "/rubric.json", CG_TEST_SOURCE_DIR);
+    REQUIRE(rubric.tests.size() == 3);
+    const cg::grader::RubricTest& fit = rubric.tests[0];
+    CHECK(fit.problem.empty());
+    CHECK(fit.kind == cg::grader::TestKind::Fit);
+    CHECK(fit.function == "fitResidual");
+    CHECK(fit.tasks == std::vector<std::string>{"A4T2"});
+    CHECK(fit.tolerance.rel == Approx(0.01));
+    CHECK_THAT(fit.reference, Catch::Contains("A4T2.fit.cook_torrance.json"));
+    CHECK_THAT(rubric.tests[1].problem, Catch::Contains("unknown fit model 'phong'"));
+    CHECK_THAT(rubric.tests[2].problem, Catch::Contains("model"));
+}
+
+TEST_CASE("the fit tests' stored references are what the solution's fit of the built-in tables gives now") {
+    // The worker fits exactly this (kinds/fit_test.cpp); a change of the driver, the tables or
+    // the solution that moves the fit needs cg-grade bless --only A4T2.fit.
+    const cg::CourseModule solution = loadModule("solution");
+    const cg::grader::Rubric rubric =
+        cg::grader::loadRubric(std::string(CG_TEST_SOURCE_DIR) + "/grader/rubric.json", CG_TEST_SOURCE_DIR);
+    int checked = 0;
+    for (const cg::grader::RubricTest& test : rubric.tests) {
+        if (test.kind != cg::grader::TestKind::Fit) continue;
+        INFO(test.id);
+        const cg::FitModel model = cg::parseFitModel(test.model);
+        const cg::FitResult fit = cg::fitBrdf(cg::grader::fitGradingTable(model), model, solution.api(),
+                                              cg::grader::fitGradingOptions(model));
+        REQUIRE(fit.converged());
+        const nlohmann::json reference = nlohmann::json::parse(cg::test::readText(test.reference));
+        for (int i = 0; i < cg::kFitParameterCount; ++i) {
+            CHECK(fit.params[i] == Approx(reference["params"][i].get<double>()).epsilon(1e-5));
+        }
+        CHECK(fit.rmsResidual == Approx(reference["rms_residual"].get<double>()).epsilon(1e-5));
+        ++checked;
+    }
+    CHECK(checked == 2);
 }

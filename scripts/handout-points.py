@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""Writes the points tables of the three handouts from the rubric (grader/rubric.json).
+"""Writes the points tables of the handouts from the rubric (grader/rubric.json).
 
 Each assignments/a*/HANDOUT.md holds its table between two marker lines,
 
@@ -26,6 +26,7 @@ HANDOUTS = {
     "A1": "assignments/a1_vectors/HANDOUT.md",
     "A2": "assignments/a2_brdf/HANDOUT.md",
     "A3": "assignments/a3_shading/HANDOUT.md",
+    "A4": "assignments/a4_measured/HANDOUT.md",
 }
 BEGIN = ("<!-- points: BEGIN. Generated from grader/rubric.json by scripts/handout-points.py:"
          " change the rubric, then run the script; do not edit by hand. -->")
@@ -57,6 +58,8 @@ def label(test):
     if test.get("kind") == "image":
         return f"image `{os.path.basename(test.get('scene', '?'))}` ({path_name(test)})"
     words = test["id"].split(".")[-1]
+    if test.get("kind") == "fit":  # A4T2.fit.cook_torrance: the solver run with your residual
+        return f"fit of {words.replace('_', '-')}"
     if test.get("language") == "glsl":  # its row says "in GLSL" already: A1G1.reflection.glsl_extreme
         words = re.sub(r"^glsl_?", "", words) or "random"
     return words.replace("_", " ")

@@ -9,6 +9,7 @@
 
 #include "cg/error.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <cstring>
@@ -119,25 +120,41 @@ MeasuredBrdf MeasuredBrdf::load(const std::string& path) {
         !meta["theta_count"].is_number_integer() || !meta["phi_count"].is_number_integer()) {
         throw Error(location(where, 2) + ": the header needs integer \"theta_count\" and \"phi_count\" (data/README.md)");
     }
-    const int thetaCount = meta["theta_count"].get<int>(), phiCount = meta["phi_count"].get<int>();
+    // As 64-bit numbers first: 4294967298 must not pass as 2.
+    const long long thetaWide = meta["theta_count"].get<long long>(), phiWide = meta["phi_count"].get<long long>();
+    const auto narrow = [](long long x) { return static_cast<int>(std::clamp<long long>(x, -1, 1 << 20)); };
+    const int thetaCount = narrow(thetaWide), phiCount = narrow(phiWide);
     checkResolution(location(where, 2), thetaCount, phiCount);
+
+    // The size is checked before anything is allocated, so a 60-byte file announcing the
+    // largest table costs nothing.
+    const std::size_t nodes = static_cast<std::size_t>(thetaCount) * thetaCount * phiCount;
+    const std::size_t bytes = nodes * 3 * 4 * 2;
+    const std::streamoff start = in.tellg();
+    in.seekg(0, std::ios::end);
+    const std::streamoff end = in.tellg();
+    in.seekg(start);
+    const std::size_t available = end > start ? static_cast<std::size_t>(end - start) : 0;
+    if (available < bytes) {
+        throw Error(where + ": truncated: the header announces " + std::to_string(thetaCount) + " × " +
+                    std::to_string(thetaCount) + " × " + std::to_string(phiCount) + " nodes (" +
+                    std::to_string(bytes) + " bytes after the header), the file has " +
+                    std::to_string(available) + " (make the table again with cg-measure)");
+    }
+    if (available > bytes) {
+        throw Error(where + ": has " + std::to_string(available - bytes) + " bytes after its last node (expected exactly " +
+                    std::to_string(bytes) + " after the header; make the table again with cg-measure)");
+    }
     MeasuredBrdf t(thetaCount, phiCount);
     if (meta.contains("header") && meta["header"].is_object()) t.header = meta["header"];
 
-    const std::size_t nodes = t.values_.size();
-    const std::size_t bytes = nodes * 3 * 4 * 2;
-    const std::streamoff start = in.tellg();
     std::vector<unsigned char> data(bytes);
     in.read(reinterpret_cast<char*>(data.data()), static_cast<std::streamsize>(bytes));
     if (static_cast<std::size_t>(in.gcount()) != bytes) {
         throw Error(where + ": truncated: the header announces " + std::to_string(thetaCount) + " × " +
                     std::to_string(thetaCount) + " × " + std::to_string(phiCount) + " nodes (" +
                     std::to_string(bytes) + " bytes after the header), the file has " +
-                    std::to_string(in.gcount()) + " (make the table again with cg-measure)");
-    }
-    if (in.peek() != std::char_traits<char>::eof()) {
-        throw Error(where + ": has bytes after its last node (expected exactly " + std::to_string(bytes) +
-                    " after the header; make the table again with cg-measure)");
+                    std::to_string(in.gcount()) + " (it changed while being read?)");
     }
     for (std::size_t n = 0; n < nodes; ++n) {
         const unsigned char* v = data.data() + n * 12;

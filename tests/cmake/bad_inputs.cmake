@@ -7,7 +7,7 @@
 # The fuzzers (tests/fuzz/fuzz_*.cpp): libFuzzer needs clang, and the project builds
 # with whatever compiler it is configured with (g++ by default), so they are built
 # here by a clang++ of their own, from the framework sources on the parse paths, with
-# ASan and UBSan, into <build>/bin/fuzz_obj, fuzz_scene and fuzz_png; CTest runs each
+# ASan and UBSan, into <build>/bin/fuzz_obj, fuzz_scene, fuzz_png and fuzz_brdf (the .cgbrdf tables); CTest runs each
 # for CG_FUZZ_SECONDS on the seeds in tests/fuzz/corpus/<target>/ and fails on any
 # crash, leak, UB report, slow input or memory bomb. No clang++, no fuzzers.
 
@@ -98,18 +98,19 @@ endfunction()
 foreach(_source
     framework/src/error.cpp framework/src/json_util.cpp framework/src/material_presets.cpp
     framework/src/mesh_obj.cpp framework/src/mesh_procedural.cpp framework/src/scene.cpp
-    framework/src/image.cpp tests/fuzz/third_party.cpp)
+    framework/src/image.cpp framework/src/brdf_table.cpp tests/fuzz/third_party.cpp)
   _cg_fuzz_object(_obj "${_src}/${_source}")
   get_filename_component(_name "${_source}" NAME_WE)
   set(_fuzz_obj_${_name} "${_obj}")
 endforeach()
 
 set(_fuzz_needs_obj error mesh_obj third_party)
-set(_fuzz_needs_scene error json_util material_presets mesh_obj mesh_procedural scene third_party)
+set(_fuzz_needs_scene error json_util material_presets mesh_obj mesh_procedural scene brdf_table third_party)
+set(_fuzz_needs_brdf error brdf_table)
 set(_fuzz_needs_png error image third_party)
 
 set(_fuzz_binaries "")
-foreach(_target obj scene png)
+foreach(_target obj scene png brdf)
   _cg_fuzz_object(_main "${_src}/tests/fuzz/fuzz_${_target}.cpp")
   set(_objects "${_main}")
   foreach(_name IN LISTS _fuzz_needs_${_target})
@@ -145,12 +146,16 @@ file(WRITE "${_fuzz_dir}/png.dict"
   "\"IHDR\"\n\"IDAT\"\n\"IEND\"\n\"PLTE\"\n\"tRNS\"\n\"gAMA\"\n\"sRGB\"\n\"iCCP\"\n\"CgBI\"\n"
   "\"\\x89PNG\\x0d\\x0a\\x1a\\x0a\"\n\"\\x00\\x00\\x00\\x0d\"\n\"\\x08\\x02\\x00\\x00\\x00\"\n\"\\x10\\x06\\x00\\x00\\x01\"\n")
 
+file(WRITE "${_fuzz_dir}/brdf.dict"
+  "\"CGBRDF 1\\x0a\"\n\"\\\"theta_count\\\"\"\n\"\\\"phi_count\\\"\"\n\"\\\"header\\\"\"\n\"\\\"units\\\"\"\n"
+  "\"181\"\n\"361\"\n\"4294967298\"\n\"\\x00\\x00\\xc0\\x7f\"\n\"\\x00\\x00\\x80\\xbf\"\n")
+
 # Each fuzzer: its seeds (read only) and a working corpus in the build folder (libFuzzer
 # adds what it finds there, so that later runs start further on); a crash, leak, UB
 # report (-fno-sanitize-recover), an input slower than 10 s or a process over 2 GB
 # makes it exit non-zero, and the input lands in <build>/fuzz/artifacts/.
 math(EXPR _fuzz_timeout "${CG_FUZZ_SECONDS} + 60")
-foreach(_target obj scene png)
+foreach(_target obj scene png brdf)
   set(_work "${_fuzz_dir}/corpus-${_target}")
   file(MAKE_DIRECTORY "${_work}")
   add_test(NAME "fuzz ${_target}"

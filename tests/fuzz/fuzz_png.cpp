@@ -4,31 +4,20 @@
 // anything else is a finding.
 #include "cg/error.h"
 #include "cg/image.h"
+#include "fuzz_file.h"
 
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
-#include <cstdio>
-#include <cstdlib>
-#include <filesystem>
 #include <string>
-#include <unistd.h>
 
 namespace {
 
-[[noreturn]] void broken(const char* what) {
-    std::fprintf(stderr, "fuzz_png: %s\n", what);
-    std::abort();
-}
+constexpr const char* kName = "fuzz_png";
 
-const std::string& tempFile() {
-    static const std::string path = [] {
-        std::string pattern = (std::filesystem::temp_directory_path() / "cg-fuzz-png-XXXXXX").string();
-        if (!mkdtemp(pattern.data())) broken("cannot make a temporary folder");
-        return pattern + "/input.png";
-    }();
-    return path;
-}
+[[noreturn]] void broken(const char* what) { cg::fuzz::broken(kName, what); }
+
+const std::string& tempFile() { return cg::fuzz::inputFile("png", "png"); }
 
 }  // namespace
 
@@ -39,10 +28,7 @@ extern "C" int LLVMFuzzerInitialize(int*, char***) {
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     const std::string& path = tempFile();
-    std::FILE* file = std::fopen(path.c_str(), "wb");
-    if (!file) broken("cannot write the temporary file");
-    if (size && std::fwrite(data, 1, size, file) != size) broken("cannot write the temporary file");
-    std::fclose(file);
+    cg::fuzz::writeInput(kName, path, data, size);
     cg::Image image;
     try {
         image = cg::readPng(path);

@@ -6,6 +6,7 @@
 // paths, escaped characters) are skipped.
 #include "cg/error.h"
 #include "cg/scene.h"
+#include "fuzz_file.h"
 
 #include <cmath>
 #include <cstddef>
@@ -18,17 +19,10 @@
 
 namespace {
 
-[[noreturn]] void broken(const char* what) {
-    std::fprintf(stderr, "fuzz_scene: %s\n", what);
-    std::abort();
-}
+[[noreturn]] void broken(const char* what) { cg::fuzz::broken("fuzz_scene", what); }
 
 const std::string& emptyDir() {
-    static const std::string dir = [] {
-        std::string pattern = (std::filesystem::temp_directory_path() / "cg-fuzz-scene-XXXXXX").string();
-        if (!mkdtemp(pattern.data())) broken("cannot make a temporary folder");
-        return pattern;
-    }();
+    static const std::string dir = cg::fuzz::temporaryFolder("scene");
     return dir;
 }
 

@@ -245,8 +245,12 @@ glm::vec3 Node::vec3() const {
     if (!value_->is_array() || value_->size() != 3) {
         error("expected an array of 3 numbers, got " + describe());
     }
-    return glm::vec3(static_cast<float>((*this)[0].number()), static_cast<float>((*this)[1].number()),
-                     static_cast<float>((*this)[2].number()));
+    // Positions and directions become floats and are squared (lengths, normalising): past
+    // 1e18 a square overflows float, and a direction of finite numbers would become NaN.
+    constexpr double kLargest = 1e18;
+    return glm::vec3(static_cast<float>((*this)[0].number(-kLargest, kLargest)),
+                     static_cast<float>((*this)[1].number(-kLargest, kLargest)),
+                     static_cast<float>((*this)[2].number(-kLargest, kLargest)));
 }
 
 glm::vec3 Node::colour(double lo, double hi) const {

@@ -1,6 +1,6 @@
 // A first run a student can read: cg-grade on the untouched stubs prints one line per
 // unimplemented task with its CG_TODO, a properties table that says "not implemented",
-// and the score, in about 60 lines; --verbose shows every test in full, and a
+// and the score; --verbose shows every test in full, and a
 // submission with a real bug still gets its worst input and likely cause. results.json
 // keeps every test.
 #include "grade_support.h"
@@ -49,7 +49,7 @@ std::vector<std::string> propertyRows(const std::string& output) {
     std::vector<std::string> rows;
     bool in = false;
     for (const std::string& line : linesOf(output)) {
-        if (line.rfind("Properties of your BRDFs", 0) == 0) {
+        if (line.rfind("Properties ", 0) == 0) {
             in = true;
             continue;
         }
@@ -61,7 +61,7 @@ std::vector<std::string> propertyRows(const std::string& output) {
 
 }  // namespace
 
-TEST_CASE("first run: the stubs' full run fits in about 60 lines, one per unimplemented task", "[first-run]") {
+TEST_CASE("first run: the stubs' full run is a frame and one line per unimplemented task", "[first-run]") {
     const cg::test::Graded g = cg::test::grade("stubs", folder("stubs"));
     INFO(g.output);
     REQUIRE(g.exitCode == 0);
@@ -69,9 +69,11 @@ TEST_CASE("first run: the stubs' full run fits in about 60 lines, one per unimpl
     // What a student's run prints: grade() adds --staff-report, and its line.
     size_t shown = 0;
     for (const std::string& line : lines) shown += line.rfind("staff report:", 0) == 0 ? 0 : 1;
-    // About 60: the frame (header, properties table, score: 23 lines) and one line per
-    // unimplemented task, 38 of them since assignment 3's stage tests gave A3T1 its own.
-    CHECK(shown <= 62);
+    // The frame (header, the properties table of 12 functions, the score: 26 lines) and
+    // one line per unimplemented task (43 of them with assignment 4): nothing per test.
+    const size_t tasks = todosIn(g.results).size();
+    CHECK(tasks >= 43);
+    CHECK(shown <= 26 + tasks);
     CHECK(g.output.find("worst input") == std::string::npos);
     CHECK(g.output.find("likely cause") == std::string::npos);
     CHECK_THAT(g.output, Contains("Not implemented yet"));

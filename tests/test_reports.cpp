@@ -93,7 +93,7 @@ TEST_CASE("the HTML report is one self-contained file: every image embedded, no 
     REQUIRE(g.byId.at("A3.materials.software")["score"] == 0);
     CHECK(count(html, "src=\"data:image/png;base64,") >= 3);
     CHECK_THAT(html, Contains("error map"));
-    CHECK_THAT(html, Contains("Properties of your reflection models"));
+    CHECK_THAT(html, Contains("Properties of your functions"));
 }
 
 TEST_CASE("the HTML report shows what a submission prints as text, never as markup", "[reports]") {

@@ -175,7 +175,7 @@ std::string propertiesTable(const std::vector<TestResult>& results, const std::v
         if (cell.text != "not implemented") cell = {text, css.at(text), anchors[i]};
     }
     if (rows.empty()) return {};
-    std::string html = "<h2 id=\"properties\">Properties of your reflection models</h2><table class=\"props\"><tr><th>model</th>";
+    std::string html = "<h2 id=\"properties\">Properties of your functions</h2><table class=\"props\"><tr><th>function</th>";
     for (const std::string& c : columns) html += "<th>" + htmlEscape(c) + "</th>";
     html += "</tr>";
     for (const auto& [function, row] : rows) {

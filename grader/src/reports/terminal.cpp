@@ -64,7 +64,8 @@ void printSummary(std::FILE* out, const std::vector<TestResult>& graded, double 
             }
         }
     }
-    // The lecture's table: which model has which property.
+    // The lecture's table: which model (and which of assignment 4's functions) has which
+    // property.
     std::map<std::string, std::map<std::string, std::string>> properties;
     const std::vector<std::string>& columns = propertyColumns();
     for (const TestResult& r : results) {
@@ -76,7 +77,7 @@ void printSummary(std::FILE* out, const std::vector<TestResult>& graded, double 
     if (!properties.empty()) {
         // The title in the corner of its table, and the lecture's note only where it
         // applies: a first run on the stubs has many lines to show already.
-        std::fprintf(out, "\n%-24s", "Properties of your BRDFs");
+        std::fprintf(out, "\n%-24s", "Properties");
         for (const std::string& c : columns) std::fprintf(out, " %-15.15s", c.c_str());
         std::fprintf(out, "\n");
         bool expectedFailure = false;

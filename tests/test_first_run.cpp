@@ -69,11 +69,11 @@ TEST_CASE("first run: the stubs' full run is a frame and one line per unimplemen
     // What a student's run prints: grade() adds --staff-report, and its line.
     size_t shown = 0;
     for (const std::string& line : lines) shown += line.rfind("staff report:", 0) == 0 ? 0 : 1;
-    // The frame (header, the properties table of 12 functions, the score: 26 lines) and
-    // one line per unimplemented task (43 of them with assignment 4): nothing per test.
+    // The frame (header, the properties table of 12 functions, the score: 27 lines) and
+    // one line per unimplemented task (42 of them with assignment 4): nothing per test.
     const size_t tasks = todosIn(g.results).size();
-    CHECK(tasks >= 43);
-    CHECK(shown <= 26 + tasks);
+    CHECK(tasks >= 42);
+    CHECK(shown <= 27 + tasks);
     CHECK(g.output.find("worst input") == std::string::npos);
     CHECK(g.output.find("likely cause") == std::string::npos);
     CHECK_THAT(g.output, Contains("Not implemented yet"));

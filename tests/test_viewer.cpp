@@ -104,6 +104,15 @@ int breakPhong(const std::string& shaders) {
     return line;
 }
 
+// cg-view on the bunny with phong.frag broken (in a copy beside `shot`), a screenshot
+// after five frames; `line` is the line its error names.
+cg::test::CommandResult viewBrokenPhong(const std::string& shot, const std::string& size, int& line) {
+    const std::string shaders = copyShaders(std::filesystem::path(shot).parent_path().string());
+    line = breakPhong(shaders);
+    return view(quoted(sourcePath("meshes/scenes/a3_bunny.json")) + " --impl " + implementation() + " --shader-dir " +
+                quoted(shaders) + " --size " + size + " --frames 5 --screenshot " + quoted(shot));
+}
+
 }  // namespace
 
 TEST_CASE("cg-view shows what cg-render renders, on both paths", "[viewer]") {
@@ -139,13 +148,9 @@ TEST_CASE("cg-view side by side: GL and software with one camera", "[viewer]") {
 
 TEST_CASE("cg-view survives a shader that does not compile, naming file and line", "[viewer]") {
     if (!haveXvfb()) return;
-    const std::string dir = cg::test::tempDir("viewer_broken_shader");
-    const std::string shaders = copyShaders(dir);
-    const int line = breakPhong(shaders);
-    const std::string shot = dir + "/view.png";
-    const cg::test::CommandResult r =
-        view(quoted(sourcePath("meshes/scenes/a3_bunny.json")) + " --impl " + implementation() + " --shader-dir " +
-             quoted(shaders) + " --size 640x360 --frames 5 --screenshot " + quoted(shot));
+    const std::string shot = cg::test::tempDir("viewer_broken_shader") + "/view.png";
+    int line = 0;
+    const cg::test::CommandResult r = viewBrokenPhong(shot, "640x360", line);
     INFO(r.output);
     CHECK(r.exitCode == 0);
     CHECK(contains(r.output, "phong.frag:" + std::to_string(line)));
@@ -387,4 +392,45 @@ TEST_CASE("cg-view names a missing scene file and exits non-zero, without a wind
     INFO(r.output);
     CHECK(r.exitCode == 1);
     CHECK(contains(r.output, "/no/such/scene.json"));
+}
+
+// The bars over the views (display.h): their opaque backgrounds, kTodoBarRgb and
+// kErrorBarRgb there, are what these look for. At 1280x720 the views are x < 890 (the
+// panel is 390 pixels wide).
+namespace {
+constexpr int kViewRight = 1280 - 390;
+const glm::ivec3 kTodoBar(92, 52, 8), kErrorBar(96, 18, 18);
+}  // namespace
+
+TEST_CASE("panel shows an unimplemented stage's TODOs in the window, not with the solution", "[viewer]") {
+    if (!haveXvfb() || !haveSolution()) return;
+    const std::string dir = cg::test::tempDir("viewer_panel_todos");
+    const std::string scene = quoted(sourcePath("meshes/scenes/a3_bunny.json"));
+    const std::string stubs = dir + "/stubs.png", solution = dir + "/solution.png";
+    cg::test::CommandResult r = view(scene + " --impl stubs --size 1280x720 --frames 3 --screenshot " + quoted(stubs));
+    INFO(r.output);
+    REQUIRE(r.exitCode == 0);
+    // The stubs meet A3's TODOs on the GL path (stdout names them too).
+    CHECK(contains(r.output, "CG_TODO(A3G4)"));
+    const cg::Image withTodos = cg::readPng(stubs);
+    // A strip across the view under its label: at least the view's width times a few lines.
+    CHECK(countNear(withTodos, 0, 20, kViewRight, 200, kTodoBar, 2) > kViewRight * 40);
+    CHECK(countNear(withTodos, 0, 200, kViewRight, 720, kTodoBar, 2) == 0);
+    r = view(scene + " --impl solution --size 1280x720 --frames 3 --screenshot " + quoted(solution));
+    INFO(r.output);
+    REQUIRE(r.exitCode == 0);
+    CHECK(countNear(cg::readPng(solution), 0, 0, kViewRight, 720, kTodoBar, 2) == 0);
+}
+
+TEST_CASE("panel puts a shader's compile error in a strip at the bottom, the view above it clear", "[viewer]") {
+    if (!haveXvfb()) return;
+    int line = 0;
+    const std::string shot = cg::test::tempDir("viewer_panel_error_bar") + "/view.png";
+    const cg::test::CommandResult r = viewBrokenPhong(shot, "1280x720", line);
+    CHECK(contains(r.output, "phong.frag:" + std::to_string(line)));
+    REQUIRE(std::filesystem::exists(shot));
+    const cg::Image image = cg::readPng(shot);
+    // One line high at the bottom, across the view; none of it above the last 40 rows.
+    CHECK(countNear(image, 0, 680, kViewRight, 720, kErrorBar, 2) > kViewRight * 15);
+    CHECK(countNear(image, 0, 0, kViewRight, 680, kErrorBar, 2) == 0);
 }

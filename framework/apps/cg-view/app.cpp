@@ -409,24 +409,13 @@ void App::drawOverlays(const std::vector<View>& views) {
             ImGui::GetForegroundDrawList()->AddText(ImVec2(topLeft.x + 8.0f, 6.0f), IM_COL32(230, 230, 230, 255),
                                                     views[static_cast<size_t>(side)].label.c_str());
         }
-        const std::string& error = errors_[side];
-        if (error.empty()) continue;
-        // The error stays on screen until the file is fixed; the view behind it keeps
-        // drawing the last shaders that compiled.
+        // What the student is to implement, under the label; the compile error at the
+        // bottom, where it hides least of the view (display.h).
+        const View& view = views[static_cast<size_t>(side)];
         const float height = static_cast<float>(rect.height) / scale.y;
-        ImGui::SetNextWindowPos(ImVec2(topLeft.x + 8.0f, height * 0.55f));
-        ImGui::SetNextWindowSize(ImVec2(width - 16.0f, height * 0.45f - 8.0f));
-        ImGui::SetNextWindowBgAlpha(0.8f);
-        const std::string id = "##error" + std::to_string(side);
-        ImGui::Begin(id.c_str(), nullptr, ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_NoSavedSettings |
-                                              ImGuiWindowFlags_NoFocusOnAppearing | ImGuiWindowFlags_NoNav);
-        ImGui::PushStyleColor(ImGuiCol_Text, IM_COL32(255, 110, 100, 255));
-        ImGui::TextWrapped("%s", error.c_str());
-        ImGui::PopStyleColor();
-        ImGui::PushStyleColor(ImGuiCol_Text, IM_COL32(160, 160, 160, 255));
-        ImGui::TextWrapped("Save the file to try again; the view shows the last shaders that compiled.");
-        ImGui::PopStyleColor();
-        ImGui::End();
+        // --no-ui is the picture alone.
+        if (showUi_) drawTodoBar(view.impl->todos(view.path), topLeft.x, 24.0f, width, side);
+        drawErrorBar(errors_[side], topLeft.x, 0.0f, width, height, errorExpanded_[side], side);
     }
 }
 
@@ -448,11 +437,13 @@ int App::run() {
         std::vector<View> current = views(fbWidth, fbHeight);
         reloadIfChanged(current);
         drawViews(current, fbWidth, fbHeight);
+        // The views' bars first: ImGui stacks windows in the order they appear, and the
+        // A4 panels a lecturer opened go over them.
+        drawOverlays(current);
         if (showUi_) {
             drawPanel(fbWidth, fbHeight);
             drawA4Panels(fbWidth);
         }
-        drawOverlays(current);
         window_.drawUi();
         ++frame_;
         const bool last = options_.frames > 0 && frame_ >= options_.frames;

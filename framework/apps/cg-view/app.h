@@ -117,6 +117,7 @@ private:
     float incidence_ = 30.0f;  // the plots' light angle, degrees
     bool showUi_ = true;
     std::string errors_[2];
+    bool errorExpanded_[2] = {false, false};  // the error bar shows the whole text
     std::string printed_[2];  // what stderr was last told, so each error prints once
     bool todosPrinted_ = false;
 

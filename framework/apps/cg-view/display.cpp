@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <glad/gl.h>
 #include <glm/common.hpp>
+#include <imgui.h>
 #include <string>
 #include <vector>
 
@@ -150,6 +151,78 @@ void ImageTexture::upload(const Image& image) {
     glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
     glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
     glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, image.width, image.height, 0, GL_RGBA, GL_UNSIGNED_BYTE, rgba.data());
+}
+
+// ---------------------------------------------------------------------------
+namespace {
+
+ImU32 rgb(const unsigned char (&c)[3]) { return IM_COL32(c[0], c[1], c[2], 255); }
+
+// A strip without decoration or focus: it shows, it does not take the keys from the views.
+constexpr ImGuiWindowFlags kBarFlags = ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_NoSavedSettings |
+                                       ImGuiWindowFlags_NoFocusOnAppearing | ImGuiWindowFlags_NoNav |
+                                       ImGuiWindowFlags_NoMove;
+
+// More lines than this would cover the view; the rest are counted, and cg-view's stdout
+// lists them all (the "note:" lines).
+constexpr size_t kTodoLines = 6;
+
+}  // namespace
+
+float drawTodoBar(const std::vector<TodoHit>& todos, float x, float y, float width, int side) {
+    if (todos.empty()) return 0.0f;
+    const size_t shown = std::min(todos.size(), kTodoLines);
+    const float lineHeight = ImGui::GetTextLineHeightWithSpacing();
+    const float height = lineHeight * static_cast<float>(shown + 1 + (todos.size() > shown ? 1 : 0)) + 10.0f;
+    ImGui::SetNextWindowPos(ImVec2(x, y));
+    ImGui::SetNextWindowSize(ImVec2(width, height));
+    // Opaque: the tests find the strip by its colour, and the text must read over any picture.
+    ImGui::PushStyleColor(ImGuiCol_WindowBg, rgb(kTodoBarRgb));
+    ImGui::Begin(("##todos" + std::to_string(side)).c_str(), nullptr, kBarFlags);
+    ImGui::PushStyleColor(ImGuiCol_Text, IM_COL32(255, 200, 120, 255));
+    ImGui::Text("Not implemented yet: %zu CG_TODO%s (what draws here is incomplete)", todos.size(),
+                todos.size() == 1 ? "" : "s");
+    ImGui::PopStyleColor();
+    for (size_t i = 0; i < shown; ++i) {
+        const TodoHit& todo = todos[i];
+        // A GLSL hit names no function: the file says which stage it is.
+        const std::string where = displayPath(todo.file) + ":" + std::to_string(todo.line);
+        const std::string what = todo.function.empty() ? "(shader)" : todo.function + "()";
+        ImGui::Text("%s  %s  %s", todo.tag.c_str(), where.c_str(), what.c_str());
+    }
+    if (todos.size() > shown) ImGui::TextDisabled("and %zu more (listed on stdout)", todos.size() - shown);
+    ImGui::End();
+    ImGui::PopStyleColor();
+    return height;
+}
+
+void drawErrorBar(const std::string& error, float x, float y, float width, float height, bool& expanded, int side) {
+    if (error.empty()) return;
+    const float lineHeight = ImGui::GetFrameHeightWithSpacing();
+    // Collapsed: one line at the bottom. Expanded: at most half the view, scrolling.
+    const float barHeight = expanded ? std::max(lineHeight + 10.0f, height * 0.5f) : lineHeight + 8.0f;
+    ImGui::SetNextWindowPos(ImVec2(x, y + height - barHeight));
+    ImGui::SetNextWindowSize(ImVec2(width, barHeight));
+    ImGui::PushStyleColor(ImGuiCol_WindowBg, rgb(kErrorBarRgb));
+    ImGui::Begin(("##error" + std::to_string(side)).c_str(), nullptr, kBarFlags);
+    if (ImGui::SmallButton(expanded ? "less" : "more")) {
+        expanded = !expanded;
+    }
+    ImGui::SameLine();
+    ImGui::PushStyleColor(ImGuiCol_Text, IM_COL32(255, 150, 140, 255));
+    if (expanded) {
+        ImGui::TextWrapped("%s", error.c_str());
+        ImGui::PopStyleColor();
+        ImGui::PushStyleColor(ImGuiCol_Text, IM_COL32(200, 200, 200, 255));
+        ImGui::TextWrapped("Save the file to try again; the view shows the last shaders that compiled.");
+    } else {
+        // The first line names file:line, which is what an editor jumps to.
+        const std::string first = error.substr(0, error.find('\n'));
+        ImGui::TextUnformatted(first.c_str());
+    }
+    ImGui::PopStyleColor();
+    ImGui::End();
+    ImGui::PopStyleColor();
 }
 
 }  // namespace cg::view

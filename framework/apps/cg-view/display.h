@@ -2,7 +2,11 @@
 // Getting linear radiance onto the screen. Both paths produce linear RGB (the GL path
 // in a float framebuffer, the software path as a cg::Image); one pass encodes sRGB
 // into the window, so that the window shows what cg-render writes to a PNG.
+#include "cg/course.h"
 #include "cg/image.h"
+
+#include <string>
+#include <vector>
 
 namespace cg::view {
 
@@ -61,5 +65,22 @@ public:
 private:
     unsigned texture_ = 0;
 };
+
+// The bars over a view, in ImGui's units (x, y: the view's top left; width, height: its
+// size). They are strips at the view's edge, not windows over its middle: what the
+// student is to fix is named while the picture it concerns stays in sight.
+
+// The CG_TODOs the view's implementation has met: what to implement and where (tag,
+// file:line, function), one line each, in a strip under the view's label. Nothing when
+// there are none. Returns the strip's height.
+float drawTodoBar(const std::vector<TodoHit>& todos, float x, float y, float width, int side);
+
+// A shader compile error in a strip at the view's bottom: its first line, and the whole
+// text while `expanded` (the strip's button toggles it). Nothing when error is empty.
+void drawErrorBar(const std::string& error, float x, float y, float width, float height, bool& expanded, int side);
+
+// The colours the bars are drawn in, which the tests look for in screenshots.
+inline constexpr unsigned char kTodoBarRgb[3] = {92, 52, 8};
+inline constexpr unsigned char kErrorBarRgb[3] = {96, 18, 18};
 
 }  // namespace cg::view

@@ -6,5 +6,11 @@ if(TARGET cg-view)
   add_dependencies(test_viewer cg-view cg-render cg_course cg_course_stubs)
   if(CG_HAVE_SOLUTIONS)
     add_dependencies(test_viewer cg_course_solution)
+    # The 3D lobe's samples (lobe3d.cpp, compiled in; ImGui, through the backends target, only to link its drawing) on
+    # the solution module, and its window under Xvfb.
+    cg_add_catch_test(test_lobe3d "${CMAKE_SOURCE_DIR}/framework/apps/cg-view/lobe3d.cpp")
+    target_include_directories(test_lobe3d PRIVATE "${CMAKE_SOURCE_DIR}/framework/apps/cg-view")
+    target_link_libraries(test_lobe3d PRIVATE cg_imgui_backends)
+    add_dependencies(test_lobe3d cg-view cg_course_solution)
   endif()
 endif()

@@ -14,6 +14,7 @@ add_executable(cg-view
   app.cpp
   display.cpp
   incidence_panel.cpp
+  lobe3d.cpp
   lobe_plot.cpp
   orbit_camera.cpp
   panel.cpp

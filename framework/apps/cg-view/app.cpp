@@ -87,7 +87,8 @@ App::App(const Options& options)
     for (const std::string& panel : options.panels) {
         if (panel == "sh") sh_.open = true;
         else if (panel == "poi") poi_.open = true;
-        else throw Error("--panel " + panel + ": expected poi or sh");
+        else if (panel == "lobe3d") lobe3d_.open = true;
+        else throw Error("--panel " + panel + ": expected poi, sh or lobe3d");
     }
     // The scene's own tables are offered beside data/'s, and the first of them is what
     // the plane of incidence shows unless --table says otherwise.
@@ -107,7 +108,7 @@ App::App(const Options& options)
     if (!options.fitModel.empty()) poi_.fitModel = parseFitModel(options.fitModel);
     // ImGui measures a window that sizes itself on its first frame and shows it from the
     // second: a one-frame screenshot would miss the panels.
-    if (options_.frames == 1 && (poi_.open || sh_.open)) options_.frames = 2;
+    if (options_.frames == 1 && (poi_.open || sh_.open || lobe3d_.open)) options_.frames = 2;
     if (options.shOrder >= 0) {
         if (options.shOrder > kShMaxOrder) {
             throw Error("--sh-order " + std::to_string(options.shOrder) + ": expected 0 to " + std::to_string(kShMaxOrder));
@@ -425,6 +426,24 @@ void App::saveScreenshot(const std::string& path) {
     std::fflush(stdout);
 }
 
+// At the right of the views, beside the panel: the SH and plane-of-incidence panels
+// start at the left. The first selected material's model, through the left view's module.
+void App::drawLobe3d(int fbWidth) {
+    const std::vector<int> materials = selectedMaterials();
+    if (!lobe3d_.open || materials.empty()) return;
+    const SceneMaterial& material = scene_.materials[static_cast<size_t>(materials.front())];
+    const float scale = ImGui::GetIO().DisplayFramebufferScale.x;
+    const float viewWidth = static_cast<float>(fbWidth - panelWidth(fbWidth)) / scale;
+    const float width = std::min(420.0f, viewWidth - 16.0f);
+    try {
+        lobe3d_.draw(impl_, implementation(impl_).course(), material.model, material.params, incidence_,
+                     viewWidth - width - 8.0f, 28.0f, width);
+    } catch (const Error& e) {
+        lobe3d_.open = false;
+        std::fprintf(stderr, "cg-view: 3D lobe: %s\n", e.what());
+    }
+}
+
 int App::run() {
     while (!window_.shouldClose() && !stopRequested) {
         times_.frameStarted();
@@ -443,6 +462,7 @@ int App::run() {
         if (showUi_) {
             drawPanel(fbWidth, fbHeight);
             drawA4Panels(fbWidth);
+            drawLobe3d(fbWidth);
         }
         window_.drawUi();
         ++frame_;

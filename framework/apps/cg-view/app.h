@@ -7,6 +7,7 @@
 #include "display.h"
 #include "frame_times.h"
 #include "incidence_panel.h"
+#include "lobe3d.h"
 #include "lobe_plot.h"
 #include "orbit_camera.h"
 #include "scene_view.h"
@@ -77,6 +78,7 @@ private:
     bool tableCombo(SceneMaterial& material);  // panel.cpp: a tabulated material's table
     void drawAssignment4();                     // panel.cpp: the buttons that open A4's panels
     void drawA4Panels(int fbWidth);             // panel.cpp: the panels themselves
+    void drawLobe3d(int fbWidth);               // the 3D lobe of the selected material
     void drawOverlays(const std::vector<View>& views);
 
     // Editing.
@@ -131,6 +133,7 @@ private:
     std::vector<LobeCurve> plotCurves_;
     ShPanel sh_;
     TableLibrary tables_;
+    Lobe3dPanel lobe3d_;
     IncidencePanel poi_{tables_};  // after impls_: its background fits use their modules
 };
 

@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <glm/geometric.hpp>
 #include <imgui.h>
 
@@ -52,20 +53,30 @@ void drawLobePlot(const std::vector<LobeCurve>& curves, float incidenceDegrees, 
         return ImVec2(centre.x + r * std::sin(degrees * kRadiansPerDegree), centre.y - r * std::cos(degrees * kRadiansPerDegree));
     };
     draw->AddRectFilled(origin, ImVec2(origin.x + width, origin.y + radius + 12.0f), IM_COL32(24, 24, 28, 255));
-    for (float f : {0.25f, 0.5f, 0.75f, 1.0f}) {
-        draw->PathArcTo(centre, f * radius, kPiF, 2.0f * kPiF, 48);
-        draw->PathStroke(IM_COL32(70, 70, 78, 255), false, 1.0f);
-    }
-    draw->AddLine(at(-90.0f, radius), at(90.0f, radius), IM_COL32(130, 130, 140, 255));
-    const ImU32 amber = IM_COL32(224, 160, 0, 255);
-    draw->AddLine(centre, at(-incidenceDegrees, radius), amber, 2.0f);  // towards the light
-    dashedLine(draw, centre, at(incidenceDegrees, radius), amber);       // the mirror direction
-
     float top = 0.0f;
     for (const LobeCurve& c : curves) {
         for (float v : c.values) top = std::max(top, v);
     }
     const float scale = top > 0.0f ? radius / (top * 1.1f) : 0.0f;
+    const ImU32 ringText = IM_COL32(140, 140, 150, 255);
+    char text[64];
+    for (float f : {0.25f, 0.5f, 0.75f, 1.0f}) {
+        draw->PathArcTo(centre, f * radius, kPiF, 2.0f * kPiF, 48);
+        draw->PathStroke(IM_COL32(70, 70, 78, 255), false, 1.0f);
+        // Each ring's value of f_r cos θv, on the light's side just above the surface,
+        // where a lobe (mostly forward and up) crosses least.
+        if (scale > 0.0f) {
+            std::snprintf(text, sizeof text, "%.2g", static_cast<double>(f * radius / scale));
+            draw->AddText(ImVec2(centre.x - f * radius + 2.0f, centre.y - ImGui::GetTextLineHeight()), ringText, text);
+        }
+    }
+    draw->AddLine(at(-90.0f, radius), at(90.0f, radius), IM_COL32(130, 130, 140, 255));
+    draw->AddLine(centre, at(0.0f, radius), IM_COL32(90, 90, 100, 255));  // the normal
+    draw->AddText(ImVec2(centre.x + 3.0f, centre.y - radius - 2.0f), IM_COL32(200, 200, 210, 255), "N");
+    const ImU32 amber = IM_COL32(224, 160, 0, 255);
+    draw->AddLine(centre, at(-incidenceDegrees, radius), amber, 2.0f);  // towards the light
+    dashedLine(draw, centre, at(incidenceDegrees, radius), amber);       // the mirror direction
+
     for (const LobeCurve& c : curves) {
         const int n = static_cast<int>(c.values.size());
         for (int i = 0; i < n; ++i) {
@@ -74,7 +85,6 @@ void drawLobePlot(const std::vector<LobeCurve>& curves, float incidenceDegrees, 
         }
         draw->PathStroke(c.colour, false, 2.0f);
     }
-    char text[64];
     std::snprintf(text, sizeof text, "max f_r cos = %.3g", static_cast<double>(top));
     draw->AddText(ImVec2(origin.x + 4.0f, origin.y + 2.0f), IM_COL32(200, 200, 200, 255), text);
     float y = origin.y + 2.0f + ImGui::GetTextLineHeight();  // below the maximum

@@ -43,8 +43,9 @@ int main(int argc, char** argv) {
                  "print the mean and 95th percentile frame time at the end");
     cli.add_option("--panel", o.panels,
                    "open a panel at the start (repeatable): poi (a measured table in the plane of incidence, "
-                   "with the fitted and the contract's model: A4T1, A4T2), sh (spherical harmonics, A4T3)")
-        ->check(CLI::IsMember({"poi", "sh"}));
+                   "with the fitted and the contract's model: A4T1, A4T2), sh (spherical harmonics, A4T3), lobe3d (f_r cos "
+                   "theta over the hemisphere, the selected material's)")
+        ->check(CLI::IsMember({"poi", "sh", "lobe3d"}));
     cli.add_option("--table", o.table, "the measured table shown first: a name in data/ (rough_gold) or a .cgbrdf file");
     cli.add_option("--theta-i", o.thetaI, "the plane-of-incidence panel's light angle, 0 to 89 degrees")
         ->check(CLI::Range(0.0f, 89.0f));

@@ -12,6 +12,7 @@ target_link_libraries(cg_imgui_backends PUBLIC PkgConfig::IMGUI glfw cg_glad)
 add_executable(cg-view
   main.cpp
   app.cpp
+  demo_list.cpp
   display.cpp
   incidence_panel.cpp
   lobe3d.cpp

@@ -293,6 +293,7 @@ void App::handleKeys() {
                compare = pressed(GLFW_KEY_C), tab = pressed(GLFW_KEY_TAB), reset = pressed(GLFW_KEY_R),
                hide = pressed(GLFW_KEY_H), shot = pressed(GLFW_KEY_P) | pressed(GLFW_KEY_F12),
                quit = pressed(GLFW_KEY_ESCAPE) | pressed(GLFW_KEY_Q);
+    const bool nextDemo = pressed(GLFW_KEY_PAGE_DOWN), previousDemo = pressed(GLFW_KEY_PAGE_UP);
     if (typing) return;
     const std::vector<int> materials = selectedMaterials();
     if (model && !materials.empty()) {
@@ -318,6 +319,11 @@ void App::handleKeys() {
     if (hide) showUi_ = !showUi_;
     if (shot) screenshotRequested_ = true;
     if (quit) window_.requestClose();
+    // The demo list lives in main(), which opens the next scene in a fresh App.
+    if (options_.demo && (nextDemo || previousDemo)) {
+        demoStep_ = nextDemo ? 1 : -1;
+        window_.requestClose();
+    }
 }
 
 // ---------------------------------------------------------------------------

@@ -44,6 +44,7 @@ struct Options {
     std::string table;                // a .cgbrdf file or the name of one in data/, shown first
     float thetaI = -1.0f;             // the plane-of-incidence panel's θi, degrees; < 0: its default
     std::string fitModel;             // its fitted model: "blinn-phong" or "cook-torrance"
+    bool demo = false;                // --demo: PageDown/PageUp end run() asking for the next/previous scene
 };
 
 // A signal handler: the frame loop ends after the current frame.
@@ -58,6 +59,8 @@ public:
     explicit App(const Options& options);
     // Runs until the window closes or --frames are done; the exit status.
     int run();
+    // With --demo, after run(): +1 (PageDown), -1 (PageUp) or 0 (closed: the demo ends).
+    int demoStep() const { return demoStep_; }
 
 private:
     struct View {
@@ -128,6 +131,7 @@ private:
     int screenshots_ = 0;
     bool screenshotRequested_ = false;
     std::map<int, bool> keyWasDown_;
+    int demoStep_ = 0;
     ImageTexture spheres_[2];
     std::string plotKey_, plotError_;
     std::vector<LobeCurve> plotCurves_;

@@ -8,7 +8,9 @@
 //   cg-view scene.json --frames 300 --print-frame-time --no-ui   (frame time)
 //   cg-view meshes/scenes/a4_measured_sphere.json --panel poi --panel sh --sh-order 2
 //                                   (assignment 4: the plane of incidence, SH at order 2)
+//   cg-view --demo                  (the slide scenes of meshes/scenes/demos.json; PageDown, PageUp)
 #include "app.h"
+#include "demo_list.h"
 
 #include "cg/error.h"
 
@@ -20,7 +22,10 @@ int main(int argc, char** argv) {
     CLI::App cli{"The live viewer: a scene in a window, models, shading modes and parameters switched live."};
     cg::view::Options o;
     std::string size;
-    cli.add_option("scene", o.scenePath, "scene file (JSON, see meshes/scenes/README.md)")->required();
+    cli.add_option("scene", o.scenePath, "scene file (JSON, see meshes/scenes/README.md); with --demo, a demo list");
+    int demoStart = 1;
+    cli.add_flag("--demo", o.demo, "step through the slide scenes (meshes/scenes/demos.json, or the list given): PageDown, PageUp");
+    cli.add_option("--demo-start", demoStart, "with --demo: the demo shown first, from 1")->check(CLI::PositiveNumber);
     cli.add_option("--impl", o.impl, "implementation: submission (this build's), solution, stubs");
     cli.add_option("--path", o.path, "gl (the shaders) or software (the C++ stages, the rasterizer)")
         ->check(CLI::IsMember({"gl", "software"}));
@@ -55,6 +60,10 @@ int main(int argc, char** argv) {
     cli.add_option("--sh-environment", o.shEnvironment, "the SH panel's environment: sky, or sun (the sky and a small sun)")
         ->check(CLI::IsMember({"sky", "sun"}));
     CLI11_PARSE(cli, argc, argv);
+    if (o.scenePath.empty() && !o.demo) {
+        std::fprintf(stderr, "cg-view: a scene file is required (or --demo)\n");
+        return 2;
+    }
     if (!size.empty() && std::sscanf(size.c_str(), "%dx%d", &o.width, &o.height) != 2) {
         std::fprintf(stderr, "cg-view: --size %s: expected WIDTHxHEIGHT, e.g. 1280x720\n", size.c_str());
         return 2;
@@ -69,8 +78,30 @@ int main(int argc, char** argv) {
     std::signal(SIGTERM, cg::view::requestStop);
     std::signal(SIGINT, cg::view::requestStop);
     try {
-        cg::view::App app(o);
-        return app.run();
+        if (!o.demo) {
+            cg::view::App app(o);
+            return app.run();
+        }
+        const std::vector<cg::view::Demo> demos =
+            cg::view::loadDemoList(o.scenePath.empty() ? cg::view::defaultDemoList() : o.scenePath);
+        const int count = static_cast<int>(demos.size());
+        if (demoStart > count) {
+            std::fprintf(stderr, "cg-view: --demo-start %d: the list has %d demos\n", demoStart, count);
+            return 2;
+        }
+        // Each scene gets a fresh App (and window): a scene's state, its tables and its
+        // compiled shaders belong to it, and nothing carries over between slides.
+        for (int index = demoStart - 1;;) {
+            const cg::view::Demo& demo = demos[static_cast<size_t>(index)];
+            std::printf("demo %d/%d, slide %s: %s\n  %s\n", index + 1, count, demo.slides.c_str(),
+                        demo.caption.c_str(), demo.scene.c_str());
+            std::fflush(stdout);
+            o.scenePath = demo.scene;
+            cg::view::App app(o);
+            const int status = app.run();
+            if (app.demoStep() == 0) return status;
+            index = cg::view::stepDemo(index, app.demoStep(), count);
+        }
     } catch (const cg::Error& e) {
         std::fprintf(stderr, "cg-view: %s\n", e.what());
         return 1;

@@ -434,3 +434,36 @@ TEST_CASE("panel puts a shader's compile error in a strip at the bottom, the vie
     CHECK(countNear(image, 0, 680, kViewRight, 720, kErrorBar, 2) > kViewRight * 15);
     CHECK(countNear(image, 0, 0, kViewRight, 680, kErrorBar, 2) == 0);
 }
+
+TEST_CASE("panel offers only the parameters the model uses, and says mixed for mixed modes and models", "[viewer]") {
+    if (!haveXvfb()) return;
+    // The panel prints what it offers on stdout each time that changes.
+    auto panelLine = [](const std::string& arguments) {
+        const cg::test::CommandResult r = view(arguments + " --impl " + implementation() + " --size 1280x720 --frames 2");
+        INFO(r.output);
+        REQUIRE(r.exitCode == 0);
+        const size_t at = r.output.find("cg-view: panel: ");
+        REQUIRE(at != std::string::npos);
+        return r.output.substr(at, r.output.find('\n', at) - at);
+    };
+    const std::string bunny = quoted(sourcePath("meshes/scenes/a3_bunny.json"));
+    CHECK(panelLine(bunny + " --model phong") ==
+          "cg-view: panel: object all objects (phong shading, phong); model phong; parameters kd, ks, shininess");
+    CHECK(panelLine(bunny + " --model blinn-phong-normalized") ==
+          "cg-view: panel: object all objects (phong shading, blinn-phong-normalized); model blinn-phong-normalized; "
+          "parameters kd, ks, shininess");
+    CHECK(panelLine(bunny + " --model cook-torrance") ==
+          "cg-view: panel: object all objects (phong shading, cook-torrance); model cook-torrance; "
+          "parameters kd, ks, roughness, eta, k");
+    CHECK(panelLine(bunny + " --model ward") ==
+          "cg-view: panel: object all objects (phong shading, ward); model ward; parameters kd, ks, alpha");
+    CHECK(panelLine(bunny + " --model lambert") ==
+          "cg-view: panel: object all objects (phong shading, lambert); model lambert; parameters kd");
+    CHECK(panelLine(bunny + " --model tabulated") ==
+          "cg-view: panel: object all objects (phong shading, tabulated); model tabulated; parameters table");
+    // Three shading modes of one model; then five spheres of different models.
+    CHECK(panelLine(quoted(sourcePath("meshes/scenes/a3_shading_modes.json"))) ==
+          "cg-view: panel: object all objects (mixed); model blinn-phong; parameters kd, ks, shininess");
+    CHECK(panelLine(quoted(sourcePath("meshes/scenes/a3_materials.json"))) ==
+          "cg-view: panel: object all objects (mixed); model mixed; parameters none (mixed models)");
+}

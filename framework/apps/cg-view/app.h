@@ -123,6 +123,7 @@ private:
     bool showUi_ = true;
     std::string errors_[2];
     bool errorExpanded_[2] = {false, false};  // the error bar shows the whole text
+    std::string panelLine_;  // what the panel offers, as last printed (panel.cpp)
     std::string printed_[2];  // what stderr was last told, so each error prints once
     bool todosPrinted_ = false;
 

@@ -8,14 +8,17 @@
 #include <cstdint>
 #include <cstdio>
 #include <imgui.h>
+#include <string>
+#include <utility>
 
 namespace cg::view {
 
 namespace {
 
-bool modelCombo(const char* label, ReflectionModel& model) {
+// preview: what the closed combo shows ("mixed" where the selection's models differ).
+bool modelCombo(const char* label, ReflectionModel& model, const char* preview = nullptr) {
     bool changed = false;
-    if (ImGui::BeginCombo(label, toString(model))) {
+    if (ImGui::BeginCombo(label, preview ? preview : toString(model))) {
         for (const ReflectionModelInfo& entry : kReflectionModels) {
             const ReflectionModel m = entry.model;
             if (ImGui::Selectable(toString(m), m == model)) {
@@ -26,6 +29,33 @@ bool modelCombo(const char* label, ReflectionModel& model) {
         ImGui::EndCombo();
     }
     return changed;
+}
+
+// The fields of cg::Material a model's f_r reads (the contract's functions, and
+// cg/mirror.frag for the mirror): the panel offers only these, so that a slider never
+// moves without changing the picture. A model added to cg/reflection_models.h is a
+// -Wswitch warning here until its row is written.
+struct UsedParams {
+    bool kd = false, ks = false, shininess = false;
+    bool microfacet = false;  // Cook-Torrance: roughness (Beckmann m), eta and k (Fresnel)
+    bool alpha = false;       // Ward's two roughnesses
+    bool table = false;       // the measured table, and nothing else
+};
+
+UsedParams usedParams(ReflectionModel model) {
+    UsedParams p;
+    switch (model) {
+        case ReflectionModel::Lambert: p.kd = true; break;
+        case ReflectionModel::Phong:
+        case ReflectionModel::PhongNormalized:
+        case ReflectionModel::BlinnPhong:
+        case ReflectionModel::BlinnPhongNormalized: p.kd = p.ks = p.shininess = true; break;
+        case ReflectionModel::CookTorrance: p.kd = p.ks = p.microfacet = true; break;
+        case ReflectionModel::Ward: p.kd = p.ks = p.alpha = true; break;
+        case ReflectionModel::Tabulated: p.table = true; break;
+        case ReflectionModel::Mirror: p.kd = p.ks = true; break;  // ks: the mirror's colour
+    }
+    return p;
 }
 
 const char* kKeys =
@@ -78,51 +108,103 @@ void App::drawPanel(int fbWidth, int fbHeight) {
     if (compare_ == Compare::Implementations) ImGui::TextDisabled("right: %s", compareImpl_.c_str());
     if (compare_ == Compare::Models) modelCombo("right model", compareModel_);
 
-    // What is edited.
+    // What is edited. Each object's entry says its own mode and model; "all objects"
+    // says "mixed" where they differ, and then shows no one object's values as all's.
     ImGui::Separator();
-    const std::string current = selected_ < 0 ? "all objects" : scene_.objects[static_cast<size_t>(selected_)].name;
+    const std::vector<int> objects = selectedObjects();
+    const std::vector<int> materials = selectedMaterials();
+    const auto objectModel = [&](int i) {
+        return scene_.materials[static_cast<size_t>(scene_.objects[static_cast<size_t>(i)].material)].model;
+    };
+    bool mixedModes = false, mixedModels = false;
+    for (int i : objects) {
+        mixedModes |= scene_.objects[static_cast<size_t>(i)].shading != scene_.objects[static_cast<size_t>(objects.front())].shading;
+        mixedModels |= objectModel(i) != objectModel(objects.front());
+    }
+    const auto entry = [&](int i) {
+        const SceneObject& o = scene_.objects[static_cast<size_t>(i)];
+        return o.name + " (" + toString(o.shading) + " shading, " + toString(objectModel(i)) + ")";
+    };
+    std::string all = "all objects";
+    if (selected_ < 0 && !objects.empty()) {
+        all += mixedModes || mixedModels ? " (mixed)"
+                                         : std::string(" (") + toString(scene_.objects[static_cast<size_t>(objects.front())].shading) +
+                                               " shading, " + toString(objectModel(objects.front())) + ")";
+    }
+    const std::string current = selected_ < 0 ? all : entry(selected_);
     if (ImGui::BeginCombo("object", current.c_str())) {
-        if (ImGui::Selectable("all objects", selected_ < 0)) selected_ = -1;
+        if (ImGui::Selectable(all.c_str(), selected_ < 0)) selected_ = -1;
         for (int i = 0; i < static_cast<int>(scene_.objects.size()); ++i) {
-            const std::string name = scene_.objects[static_cast<size_t>(i)].name + "##" + std::to_string(i);
-            if (ImGui::Selectable(name.c_str(), selected_ == i)) selected_ = i;
+            if (ImGui::Selectable((entry(i) + "##" + std::to_string(i)).c_str(), selected_ == i)) selected_ = i;
         }
         ImGui::EndCombo();
     }
-    const std::vector<int> objects = selectedObjects();
-    const std::vector<int> materials = selectedMaterials();
     if (!objects.empty()) {
-        int mode = static_cast<int>(scene_.objects[static_cast<size_t>(objects.front())].shading);
+        // Mixed: no button is on; pressing one sets every object's mode.
+        int mode = mixedModes ? -1 : static_cast<int>(scene_.objects[static_cast<size_t>(objects.front())].shading);
         const int before = mode;
         ImGui::RadioButton("flat", &mode, 0);
         ImGui::SameLine();
         ImGui::RadioButton("Gouraud", &mode, 1);
         ImGui::SameLine();
         ImGui::RadioButton("Phong", &mode, 2);
+        if (mixedModes) {
+            ImGui::SameLine();
+            ImGui::TextDisabled("(mixed)");
+        }
         if (mode != before) setShading(static_cast<ShadingMode>(mode));
     }
     if (!materials.empty()) {
-        // The first selected material is shown; an edit is written to every selected one.
+        // The first selected material is shown; an edit is written to every selected one:
+        // the model alone from the model menu, the parameters from their sliders.
         SceneMaterial edited = scene_.materials[static_cast<size_t>(materials.front())];
-        bool changed = modelCombo("model", edited.model);
-        if (edited.model == ReflectionModel::Tabulated) changed |= tableCombo(edited);
+        const bool modelChanged = modelCombo("model", edited.model, mixedModels ? "mixed" : nullptr);
+        bool tableChanged = false, changed = false;
         Material& m = edited.params;
-        changed |= ImGui::ColorEdit3("kd", &m.kd.x, ImGuiColorEditFlags_Float);
-        changed |= ImGui::ColorEdit3("ks", &m.ks.x, ImGuiColorEditFlags_Float);
-        changed |= ImGui::SliderFloat("shininess", &m.shininess, 0.0f, 10000.0f, "%.1f", ImGuiSliderFlags_Logarithmic);
-        changed |= ImGui::SliderFloat("roughness", &m.roughness, 1e-3f, 1.0f, "%.3f", ImGuiSliderFlags_Logarithmic);
-        changed |= ImGui::SliderFloat3("eta", &m.eta.x, 0.01f, 10.0f, "%.2f", ImGuiSliderFlags_Logarithmic);
-        changed |= ImGui::SliderFloat3("k", &m.k.x, 0.0f, 10.0f, "%.2f");
-        if (edited.model == ReflectionModel::Ward) {
-            changed |= ImGui::SliderFloat2("alpha", &m.alpha.x, 0.01f, 1.0f, "%.3f", ImGuiSliderFlags_Logarithmic);
-        }
-        if (changed) {
-            for (int i : materials) {
-                scene_.materials[static_cast<size_t>(i)].model = edited.model;
-                scene_.materials[static_cast<size_t>(i)].params = m;
-                if (edited.model == ReflectionModel::Tabulated) scene_.materials[static_cast<size_t>(i)].table = edited.table;
+        const UsedParams used = usedParams(edited.model);
+        std::string shown;  // the parameters offered, for the line on stdout
+        if (mixedModels && !modelChanged) {
+            // Their parameters mean different things: one model's sliders for all would lie.
+            ImGui::PushStyleColor(ImGuiCol_Text, ImGui::GetStyleColorVec4(ImGuiCol_TextDisabled));
+            ImGui::TextWrapped("the objects' models differ: select one to edit its parameters");
+            ImGui::PopStyleColor();
+            shown = "none (mixed models)";
+        } else {
+            const std::pair<bool, const char*> names[] = {{used.table, "table"}, {used.kd, "kd"}, {used.ks, "ks"},
+                                                          {used.shininess, "shininess"}, {used.microfacet, "roughness, eta, k"},
+                                                          {used.alpha, "alpha"}};
+            for (const auto& [use, name] : names) {
+                if (use) shown += (shown.empty() ? "" : ", ") + std::string(name);
             }
-            attachTables(scene_);
+            if (used.table) tableChanged = tableCombo(edited);
+            if (used.kd) changed |= ImGui::ColorEdit3("kd", &m.kd.x, ImGuiColorEditFlags_Float);
+            if (used.ks) changed |= ImGui::ColorEdit3("ks", &m.ks.x, ImGuiColorEditFlags_Float);
+            if (used.shininess) {
+                changed |= ImGui::SliderFloat("shininess", &m.shininess, 0.0f, 10000.0f, "%.1f", ImGuiSliderFlags_Logarithmic);
+            }
+            if (used.microfacet) {
+                changed |= ImGui::SliderFloat("roughness", &m.roughness, 1e-3f, 1.0f, "%.3f", ImGuiSliderFlags_Logarithmic);
+                changed |= ImGui::SliderFloat3("eta", &m.eta.x, 0.01f, 10.0f, "%.2f", ImGuiSliderFlags_Logarithmic);
+                changed |= ImGui::SliderFloat3("k", &m.k.x, 0.0f, 10.0f, "%.2f");
+            }
+            if (used.alpha) {
+                changed |= ImGui::SliderFloat2("alpha", &m.alpha.x, 0.01f, 1.0f, "%.3f", ImGuiSliderFlags_Logarithmic);
+            }
+        }
+        for (int i : materials) {
+            SceneMaterial& target = scene_.materials[static_cast<size_t>(i)];
+            if (modelChanged) target.model = edited.model;
+            if (changed) target.params = m;
+            if ((modelChanged || tableChanged) && edited.model == ReflectionModel::Tabulated) target.table = edited.table;
+        }
+        if (modelChanged || tableChanged || changed) attachTables(scene_);
+        // Once per change, so that a script (and the tests) can read what the panel offers.
+        const std::string line = "cg-view: panel: object " + current + "; model " +
+                                 (mixedModels ? std::string("mixed") : toString(edited.model)) + "; parameters " + shown;
+        if (line != panelLine_) {
+            panelLine_ = line;
+            std::printf("%s\n", line.c_str());
+            std::fflush(stdout);
         }
     }
     if (ImGui::Button("reset camera and light")) resetView();

@@ -17,6 +17,7 @@
 #include <filesystem>
 #include <memory>
 #include <set>
+#include <sstream>
 
 namespace {
 
@@ -176,4 +177,55 @@ TEST_CASE("the Fresnel scene's Cook-Torrance floor shines at grazing and the Bli
     }
     INFO("row 100: left half " << left / 160 << ", right half " << right / 160);
     CHECK(left > 2.0f * right);
+}
+
+// cg-view --demo under Xvfb, keys sent through XTest (Python's ctypes: no xdotool needed):
+// PageDown twice, PageUp three times (past the first: it wraps to the last), Escape. Each
+// step prints its demo line, so the order of the lines is the order of the slides shown.
+TEST_CASE("cg-view --demo pages forward and back with PageDown and PageUp", "[slides][viewer]") {
+    if (cg::test::run("command -v xvfb-run && command -v python3").exitCode != 0 ||
+        cg::test::run("python3 -c \"import ctypes; ctypes.CDLL('libXtst.so.6')\"").exitCode != 0) {
+        WARN("skipped: needs xvfb-run, python3 and libXtst to press keys in cg-view");
+        return;
+    }
+    if (!std::filesystem::exists(cg::test::program("cg-view"))) {
+        WARN("skipped: cg-view is not built here (it needs GLFW and Dear ImGui)");
+        return;
+    }
+    const std::string dir = cg::test::tempDir("slide_demo_keys");
+    cg::test::writeText(dir + "/keys.py", R"(import ctypes, sys, time
+x11 = ctypes.CDLL("libX11.so.6"); xt = ctypes.CDLL("libXtst.so.6")
+x11.XOpenDisplay.restype = ctypes.c_void_p
+x11.XKeysymToKeycode.argtypes = [ctypes.c_void_p, ctypes.c_ulong]
+x11.XFlush.argtypes = [ctypes.c_void_p]
+xt.XTestFakeKeyEvent.argtypes = [ctypes.c_void_p, ctypes.c_uint, ctypes.c_int, ctypes.c_ulong]
+xt.XTestFakeMotionEvent.argtypes = [ctypes.c_void_p, ctypes.c_int, ctypes.c_int, ctypes.c_int, ctypes.c_ulong]
+d = x11.XOpenDisplay(None)
+xt.XTestFakeMotionEvent(d, -1, 200, 200, 0); x11.XFlush(d)  # over the window: it gets the keys
+for sym in [0xff56, 0xff56, 0xff55, 0xff55, 0xff55, 0xff1b]:  # PageDown, PageUp, Escape
+    time.sleep(4)  # a fresh window per slide: wait until it polls its keys
+    code = x11.XKeysymToKeycode(d, sym)
+    xt.XTestFakeKeyEvent(d, code, 1, 0); x11.XFlush(d); time.sleep(0.3)
+    xt.XTestFakeKeyEvent(d, code, 0, 0); x11.XFlush(d)
+)");
+    cg::test::writeText(dir + "/run.sh", cg::test::program("cg-view") + " --demo --impl " +
+                                             (config().hasModule("solution") ? "solution" : "submission") +
+                                             " --size 640x400 > " + dir + "/out.txt 2>&1 &\n"
+                                             "viewer=$!\nsleep 2\npython3 " + dir + "/keys.py\nsleep 3\n"
+                                             "kill $viewer 2>/dev/null && echo 'cg-view still running'\nwait $viewer\n");
+    const cg::test::CommandResult r =
+        cg::test::run("timeout 90 xvfb-run -a -s \"-screen 0 1280x800x24\" bash " + dir + "/run.sh 2>&1");
+    INFO(r.output);
+    const std::string out = cg::test::readText(dir + "/out.txt");
+    INFO(out);
+    CHECK(r.exitCode == 0);
+    CHECK(r.output.find("still running") == std::string::npos);
+    std::vector<std::string> shown;
+    std::istringstream lines(out);
+    for (std::string line; std::getline(lines, line);) {
+        if (line.rfind("demo ", 0) == 0) shown.push_back(line.substr(5, line.find(',') - 5));
+    }
+    const std::string last = std::to_string(demos().size());
+    CHECK(shown == std::vector<std::string>{"1/" + last, "2/" + last, "3/" + last, "2/" + last, "1/" + last,
+                                            last + "/" + last});
 }

@@ -198,13 +198,14 @@ float drawTodoBar(const std::vector<TodoHit>& todos, float x, float y, float wid
 
 void drawErrorBar(const std::string& error, float x, float y, float width, float height, bool& expanded, int side) {
     if (error.empty()) return;
-    const float lineHeight = ImGui::GetFrameHeightWithSpacing();
-    // Collapsed: one line at the bottom. Expanded: at most half the view, scrolling.
-    const float barHeight = expanded ? std::max(lineHeight + 10.0f, height * 0.5f) : lineHeight + 8.0f;
-    ImGui::SetNextWindowPos(ImVec2(x, y + height - barHeight));
-    ImGui::SetNextWindowSize(ImVec2(width, barHeight));
+    const float lineHeight = ImGui::GetFrameHeightWithSpacing() + 8.0f;
+    // Anchored at its bottom left: collapsed one line, expanded as tall as the text up to
+    // half the view (the wheel scrolls the rest).
+    ImGui::SetNextWindowPos(ImVec2(x, y + height), ImGuiCond_Always, ImVec2(0.0f, 1.0f));
+    ImGui::SetNextWindowSizeConstraints(ImVec2(width, lineHeight),
+                                        ImVec2(width, expanded ? std::max(lineHeight, height * 0.5f) : lineHeight));
     ImGui::PushStyleColor(ImGuiCol_WindowBg, rgb(kErrorBarRgb));
-    ImGui::Begin(("##error" + std::to_string(side)).c_str(), nullptr, kBarFlags);
+    ImGui::Begin(("##error" + std::to_string(side)).c_str(), nullptr, kBarFlags | ImGuiWindowFlags_AlwaysAutoResize);
     if (ImGui::SmallButton(expanded ? "less" : "more")) {
         expanded = !expanded;
     }

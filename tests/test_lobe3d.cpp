@@ -3,7 +3,9 @@
 // anisotropic lobe has not), and the window shows it under Xvfb.
 #include "lobe3d.h"
 
+#include "cg/brdf_table.h"
 #include "cg/course.h"
+#include "cg/fit.h"
 #include "cg/image.h"
 #include "cg/runtime_config.h"
 #include "test_support.h"
@@ -174,4 +176,44 @@ TEST_CASE("3D lobe window: --panel lobe3d draws the lobe beside the panel under 
     INFO("warm pixels with the 3D lobe " << lobe << ", without " << plain);
     CHECK(plain < 50);
     CHECK(lobe > 2000);
+}
+
+TEST_CASE("3D lobe of a measured table beside the model fitted to it: the two agree for a table of that model",
+          "[lobe3d]") {
+    // A noiseless Cook-Torrance table: the fit recovers it, so the fitted lobe the view
+    // draws over the measured one lies on it, to within the table's interpolation (10% of
+    // the peak, where a narrow lobe falls between the table's nodes).
+    cg::Material truth;
+    truth.kd = glm::vec3(0.2f);
+    truth.ks = glm::vec3(0.5f);
+    truth.roughness = 0.3f;
+    truth.eta = glm::vec3(1.5f);
+    const cg::MeasuredBrdf table = cg::syntheticFitTable(cg::FitModel::CookTorrance, truth, 16, 16);
+    const cg::FitResult fit = cg::fitBrdf(table, cg::FitModel::CookTorrance, solution().api());
+    INFO(fit.status);
+    REQUIRE(fit.converged());
+    const cg::view::FittedLobeModel fitted = cg::view::fittedLobeModel(fit, truth);
+    CHECK(fitted.model == ReflectionModel::CookTorrance);
+    CHECK(fitted.material.roughness == Approx(0.3f).epsilon(0.05));
+
+    const cg::BrdfTable view = table.view();
+    cg::Material measured = truth;
+    measured.table = &view;
+    const LobeHemisphere a = lobeHemisphere(solution(), ReflectionModel::Tabulated, measured, 30.0f);
+    const LobeHemisphere b = lobeHemisphere(solution(), fitted.model, fitted.material, 30.0f);
+    REQUIRE(a.maximum > 0.0f);
+    float worst = 0.0f;
+    for (size_t i = 0; i < a.values.size(); ++i) worst = std::max(worst, std::abs(a.values[i] - b.values[i]));
+    CHECK(worst / a.maximum < 0.1f);
+}
+
+TEST_CASE("3D lobe: a fit's base takes the Fresnel term of the sample the table's header names", "[lobe3d]") {
+    cg::MeasuredBrdf table(4, 4);
+    cg::Material material;
+    CHECK(cg::view::fitBase(table, material).eta == glm::vec3(1.5f));  // no sample: the material's own
+    table.header["sample"] = {{"eta", {0.2, 0.4, 1.3}}, {"k", 3.0}};
+    const cg::Material base = cg::view::fitBase(table, material);
+    CHECK(base.eta == glm::vec3(0.2f, 0.4f, 1.3f));
+    CHECK(base.k == glm::vec3(3.0f));
+    CHECK(base.table == nullptr);
 }

@@ -442,8 +442,8 @@ void App::drawLobe3d(int fbWidth) {
     const float viewWidth = static_cast<float>(fbWidth - panelWidth(fbWidth)) / scale;
     const float width = std::min(420.0f, viewWidth - 16.0f);
     try {
-        lobe3d_.draw(impl_, implementation(impl_).course(), material.model, material.params, incidence_,
-                     viewWidth - width - 8.0f, 28.0f, width);
+        lobe3d_.draw(impl_, implementation(impl_).course(), material, incidence_, viewWidth - width - 8.0f, 28.0f,
+                     width);
     } catch (const Error& e) {
         lobe3d_.open = false;
         std::fprintf(stderr, "cg-view: 3D lobe: %s\n", e.what());

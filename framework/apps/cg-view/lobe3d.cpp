@@ -1,13 +1,16 @@
 #include "lobe3d.h"
 
+#include "cg/brdf_table.h"
 #include "cg/error.h"
 #include "cg/math.h"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <glm/geometric.hpp>
 #include <imgui.h>
+#include <utility>
 
 namespace cg::view {
 
@@ -45,6 +48,35 @@ LobeHemisphere lobeHemisphere(const CourseModule& course, ReflectionModel model,
         }
     }
     return h;
+}
+
+FittedLobeModel fittedLobeModel(const FitResult& fit, const Material& base) {
+    Material m = base;
+    m.table = nullptr;
+    m.kd = glm::vec3(fit.params[0], fit.params[1], fit.params[2]);
+    m.ks = glm::vec3(fit.params[3], fit.params[4], fit.params[5]);
+    if (fit.model == FitModel::BlinnPhongNormalized) {
+        m.shininess = fit.params[6];
+        return {ReflectionModel::BlinnPhongNormalized, m};
+    }
+    m.roughness = fit.params[6];
+    return {ReflectionModel::CookTorrance, m};
+}
+
+Material fitBase(const MeasuredBrdf& table, const Material& material) {
+    Material base = material;
+    base.table = nullptr;
+    const auto sample = table.header.find("sample");
+    if (sample == table.header.end() || !sample->is_object()) return base;
+    for (auto [key, out] : {std::pair<const char*, glm::vec3*>{"eta", &base.eta}, {"k", &base.k}}) {
+        const auto a = sample->find(key);
+        if (a == sample->end()) continue;
+        if (a->is_number()) *out = glm::vec3(a->get<float>());
+        if (a->is_array() && a->size() == 3 && (*a)[0].is_number() && (*a)[1].is_number() && (*a)[2].is_number()) {
+            *out = glm::vec3((*a)[0].get<float>(), (*a)[1].get<float>(), (*a)[2].get<float>());
+        }
+    }
+    return base;
 }
 
 namespace {
@@ -103,7 +135,7 @@ void arrow(ImDrawList* draw, const Projection& pr, glm::vec3 to, ImU32 colour, c
     draw->AddText(ImVec2(b.x + 4.0f, b.y - 14.0f), colour, label);
 }
 
-void drawLobe(const LobeHemisphere& h, float incidence, float yawDegrees, float pitchDegrees, float width) {
+void drawLobe(const LobeHemisphere& h, const LobeHemisphere* fitted, float incidence, float yawDegrees, float pitchDegrees, float width) {
     const float height = width * 0.85f;
     const ImVec2 origin = ImGui::GetCursorScreenPos();
     ImGui::InvisibleButton("##lobe3d", ImVec2(width, height));
@@ -114,8 +146,10 @@ void drawLobe(const LobeHemisphere& h, float incidence, float yawDegrees, float 
     const Projection pr{ImVec2(origin.x + width * 0.5f, origin.y + height * 0.62f), width * 0.36f, std::cos(yaw),
                         std::sin(yaw), std::cos(pitch), std::sin(pitch)};
 
-    // The surface point of a sample: its direction scaled by its value (the largest at 1).
-    const float norm = h.maximum > 0.0f ? 1.0f / h.maximum : 0.0f;
+    // The surface point of a sample: its direction scaled by its value (the largest at 1;
+    // with a fitted lobe beside it, one scale for both, so their sizes compare).
+    const float top = std::max(h.maximum, fitted ? fitted->maximum : 0.0f);
+    const float norm = top > 0.0f ? 1.0f / top : 0.0f;
     auto point = [&](int t, int p) {
         return LobeHemisphere::direction(t, p % h.phiSteps, h.thetaSteps, h.phiSteps) * (h.at(t, p % h.phiSteps) * norm);
     };
@@ -160,6 +194,21 @@ void drawLobe(const LobeHemisphere& h, float incidence, float yawDegrees, float 
         draw->AddQuadFilled(q.corners[0], q.corners[1], q.corners[2], q.corners[3], q.colour);
     }
 
+    // The fitted model's lobe as a wire of its θv rings and φ meridians over the measured one.
+    if (fitted != nullptr && fitted->thetaSteps == h.thetaSteps && fitted->phiSteps == h.phiSteps) {
+        const ImU32 blue = IM_COL32(90, 170, 255, 255);
+        auto fit = [&](int t, int p) {
+            return pr.screen(LobeHemisphere::direction(t, p % h.phiSteps, h.thetaSteps, h.phiSteps) *
+                             (fitted->at(t, p % h.phiSteps) * norm));
+        };
+        for (int t = 0; t < h.thetaSteps; t += 3) {
+            for (int p = 0; p < h.phiSteps; ++p) draw->AddLine(fit(t, p), fit(t, p + 1), blue);
+        }
+        for (int p = 0; p < h.phiSteps; p += 6) {
+            for (int t = 0; t + 1 < h.thetaSteps; ++t) draw->AddLine(fit(t, p), fit(t + 1, p), blue);
+        }
+    }
+
     // N, L and R(L) on top: they are what the picture is read against.
     arrow(draw, pr, {0.0f, 0.0f, 1.15f}, IM_COL32(220, 220, 230, 255), "N (z)", false);
     const ImU32 amber = IM_COL32(224, 160, 0, 255);
@@ -167,15 +216,17 @@ void drawLobe(const LobeHemisphere& h, float incidence, float yawDegrees, float 
     arrow(draw, pr, lobeMirrorDirection(incidence) * 1.15f, amber, "R(L)", true);
     draw->PopClipRect();
     char text[64];
-    std::snprintf(text, sizeof text, "max f_r cos = %.3g", static_cast<double>(h.maximum));
+    std::snprintf(text, sizeof text, "max f_r cos = %.3g", static_cast<double>(top));
     draw->AddText(ImVec2(origin.x + 4.0f, origin.y + 2.0f), IM_COL32(200, 200, 200, 255), text);
 }
 
 }  // namespace
 
-void Lobe3dPanel::draw(const std::string& implementation, const CourseModule& course, ReflectionModel model,
-                       const Material& material, float& incidenceDegrees, float x, float y, float width) {
+void Lobe3dPanel::draw(const std::string& implementation, const CourseModule& course, const SceneMaterial& scene,
+                       float& incidenceDegrees, float x, float y, float width) {
     if (!open) return;
+    const ReflectionModel model = scene.model;
+    const Material& material = scene.params;
     ImGui::SetNextWindowPos(ImVec2(x, y), ImGuiCond_Appearing);
     ImGui::SetNextWindowSize(ImVec2(width, 0.0f), ImGuiCond_Appearing);
     if (!ImGui::Begin("3D lobe", &open, ImGuiWindowFlags_NoSavedSettings)) {
@@ -191,12 +242,46 @@ void Lobe3dPanel::draw(const std::string& implementation, const CourseModule& co
         yawDegrees_ = 0.0f;
         pitchDegrees_ = 89.0f;
     }
+    // Assignment 4: the fit of the material's table, started once per module and table.
+    const bool tabulated = model == ReflectionModel::Tabulated && scene.table && scene.table->brdf;
+    if (tabulated) {
+        const std::string fitKey = implementation + "|" + sampleKey("", model, material, 0.0f);
+        if (fitKey != fitKey_) {
+            fitKey_ = fitKey;
+            fitReady_ = false;
+            fitStatus_ = "fitting Cook-Torrance to the table ...";
+            const std::shared_ptr<const MeasuredBrdf> brdf = scene.table->brdf;
+            const CourseApi* api = &course.api();
+            FitOptions options;
+            options.base = fitBase_ = fitBase(*brdf, material);
+            fit_ = std::async(std::launch::async, [brdf, api, options] {
+                      return fitBrdf(*brdf, FitModel::CookTorrance, *api, options);
+                  }).share();
+            key_.clear();  // the fitted lobe joins the samples once it is there
+        }
+        if (!fitReady_ && fit_.valid() && fit_.wait_for(std::chrono::seconds(0)) == std::future_status::ready) {
+            fitReady_ = true;
+            key_.clear();
+        }
+    }
     const std::string key = sampleKey(implementation, model, material, incidenceDegrees);
     if (key != key_) {
         key_ = key;
         error_.clear();
+        fitted_ = LobeHemisphere{};
         try {
             samples_ = lobeHemisphere(course, model, material, incidenceDegrees);
+            if (tabulated && fitReady_) {
+                const FitResult fit = fit_.get();
+                // One line, as the placeholder before it: the window keeps its first height.
+                fitStatus_ = std::string(fit.converged() ? "blue wire: Cook-Torrance fitted ("
+                                                         : "no fitted lobe: the fit stopped (") +
+                             fitOutcomeName(fit.outcome) + ")";
+                if (fit.converged()) {
+                    const FittedLobeModel m = fittedLobeModel(fit, fitBase_);
+                    fitted_ = lobeHemisphere(course, m.model, m.material, incidenceDegrees);
+                }
+            }
         } catch (const Error& e) {
             // A module that throws (a stub's TODO) says so here; the rest of the viewer goes on.
             error_ = e.what();
@@ -206,7 +291,8 @@ void Lobe3dPanel::draw(const std::string& implementation, const CourseModule& co
     if (!error_.empty()) {
         ImGui::TextWrapped("3D lobe: %s", error_.c_str());
     } else {
-        drawLobe(samples_, incidenceDegrees, yawDegrees_, pitchDegrees_, ImGui::GetContentRegionAvail().x);
+        if (tabulated) ImGui::TextWrapped("%s", fitStatus_.c_str());
+        drawLobe(samples_, fitted_.values.empty() ? nullptr : &fitted_, incidenceDegrees, yawDegrees_, pitchDegrees_, ImGui::GetContentRegionAvail().x);
         // Dragging the picture turns it (left-right) and tilts it (up-down).
         if (ImGui::IsItemActive() && ImGui::IsMouseDragging(ImGuiMouseButton_Left)) {
             const ImVec2 d = ImGui::GetIO().MouseDelta;

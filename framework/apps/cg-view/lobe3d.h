@@ -4,9 +4,12 @@
 // surface with ImGui's draw list. The plane-of-incidence plot (lobe_plot.h) is one slice
 // of it; this view shows what the slice cannot, e.g. Ward's anisotropy.
 #include "cg/course.h"
+#include "cg/fit.h"
 #include "cg/scene.h"
 
+#include <future>
 #include <glm/vec3.hpp>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -34,6 +37,18 @@ struct LobeHemisphere {
 LobeHemisphere lobeHemisphere(const CourseModule& course, ReflectionModel model, const Material& material,
                               float incidenceDegrees, int thetaSteps = 31, int phiSteps = 72);
 
+// Assignment 4: the model a fit of a measured table gives, as a material and the
+// reflection model that evaluates it as the module's fitResidual does (Lambert plus
+// normalized Blinn-Phong, or Cook-Torrance alone): `base` keeps eta and k, which are not fitted.
+struct FittedLobeModel {
+    ReflectionModel model;
+    Material material;
+};
+FittedLobeModel fittedLobeModel(const FitResult& fit, const Material& base);
+// The base of a fit of `table`: `material` with the Fresnel term (eta, k) of the sample the
+// table's header names (cg-measure writes it; a gold table is a conductor), where it does.
+Material fitBase(const MeasuredBrdf& table, const Material& material);
+
 // The window that shows it. The samples are recomputed only when the module, the model,
 // the material or the incoming direction change (a key of all of them); the rotation is
 // the lecturer's, by the sliders or by dragging in the view.
@@ -42,12 +57,19 @@ public:
     bool open = false;
     // Draws the window at (x, y) of the given width; `incidenceDegrees` is the plots'
     // shared light angle, which the window's own slider edits too.
-    void draw(const std::string& implementation, const CourseModule& course, ReflectionModel model,
-              const Material& material, float& incidenceDegrees, float x, float y, float width);
+    // A tabulated material with a table also shows the model fitted to that table
+    // (Cook-Torrance, fitted once per module and table in the background) as a wire
+    // over the measured lobe.
+    void draw(const std::string& implementation, const CourseModule& course, const SceneMaterial& material,
+              float& incidenceDegrees, float x, float y, float width);
 
 private:
     std::string key_, error_;
-    LobeHemisphere samples_;
+    LobeHemisphere samples_, fitted_;
+    std::string fitKey_, fitStatus_;
+    std::shared_future<FitResult> fit_;
+    bool fitReady_ = false;
+    Material fitBase_;
     float yawDegrees_ = -35.0f, pitchDegrees_ = 25.0f;
 };
 

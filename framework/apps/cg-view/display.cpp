@@ -180,8 +180,8 @@ float drawTodoBar(const std::vector<TodoHit>& todos, float x, float y, float wid
     ImGui::PushStyleColor(ImGuiCol_WindowBg, rgb(kTodoBarRgb));
     ImGui::Begin(("##todos" + std::to_string(side)).c_str(), nullptr, kBarFlags);
     ImGui::PushStyleColor(ImGuiCol_Text, IM_COL32(255, 200, 120, 255));
-    ImGui::Text("Not implemented yet: %zu CG_TODO%s (what draws here is incomplete)", todos.size(),
-                todos.size() == 1 ? "" : "s");
+    // Short: a side-by-side view is 445 pixels wide at 1280.
+    ImGui::Text("Not implemented yet (%zu CG_TODO%s):", todos.size(), todos.size() == 1 ? "" : "s");
     ImGui::PopStyleColor();
     for (size_t i = 0; i < shown; ++i) {
         const TodoHit& todo = todos[i];

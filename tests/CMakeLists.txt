@@ -92,7 +92,7 @@ add_dependencies(test_variations cg-grade cg_course_solution ${CG_MUTANT_TARGETS
 cg_add_catch_test(test_pipeline)
 add_dependencies(test_pipeline cg_course_solution cg_course_stubs)
 # The lecture demo's slide scenes and cg-view's demo list (compiled in: it needs no window).
-cg_add_catch_test(test_slide_scenes "${CMAKE_SOURCE_DIR}/framework/apps/cg-view/demo_list.cpp")
+cg_add_catch_test(test_slide_scenes SLOW "${CMAKE_SOURCE_DIR}/framework/apps/cg-view/demo_list.cpp")
 add_dependencies(test_slide_scenes cg_course_solution)
 if(TARGET cg-view)
   add_dependencies(test_slide_scenes cg-view)

@@ -182,7 +182,9 @@ TEST_CASE("the Fresnel scene's Cook-Torrance floor shines at grazing and the Bli
 // cg-view --demo under Xvfb, keys sent through XTest (Python's ctypes: no xdotool needed):
 // PageDown twice, PageUp three times (past the first: it wraps to the last), Escape. Each
 // step prints its demo line, so the order of the lines is the order of the slides shown.
-TEST_CASE("cg-view --demo pages forward and back with PageDown and PageUp", "[slides][viewer]") {
+// Labelled slow: it waits for seven windows (about 33 s), and the stepping logic it drives
+// is covered in the quick suite by "paging through the demos wraps around at both ends".
+TEST_CASE("cg-view --demo pages forward and back with PageDown and PageUp", "[slides][viewer][slow]") {
     if (cg::test::run("command -v xvfb-run && command -v python3").exitCode != 0 ||
         cg::test::run("python3 -c \"import ctypes; ctypes.CDLL('libXtst.so.6')\"").exitCode != 0) {
         WARN("skipped: needs xvfb-run, python3 and libXtst to press keys in cg-view");

@@ -10,11 +10,11 @@
 
 #include "cg/error.h"
 #include "cg/math.h"
+#include "cg/measure.h"
 
 #include <algorithm>
 #include <chrono>
 #include <cmath>
-#include <complex>
 #include <limits>
 #include <random>
 #include <utility>
@@ -206,17 +206,6 @@ std::vector<float> shapeGrid(FitModel model) {
 // ---------------------------------------------------------------------------------------
 // The framework's own closed forms of the two models, in double, for syntheticFitTable.
 
-double fresnelComplex(double cosI, double eta, double k) {
-    // The Fresnel equations with a complex index n = eta + i k and Snell's law in complex
-    // numbers (Born and Wolf, 14.2): a different route from the closed form students use.
-    const std::complex<double> n(eta, k);
-    const double sin2 = std::max(0.0, 1.0 - cosI * cosI);
-    const std::complex<double> cosT = std::sqrt(1.0 - sin2 / (n * n));
-    const std::complex<double> rs = (cosI - n * cosT) / (cosI + n * cosT);
-    const std::complex<double> rp = (n * cosI - cosT) / (n * cosI + cosT);
-    return 0.5 * (std::norm(rs) + std::norm(rp));
-}
-
 glm::dvec3 closedForm(FitModel model, const Material& m, double thetaI, double thetaO, double deltaPhi) {
     const glm::dvec3 l(std::sin(thetaI), 0.0, std::cos(thetaI));
     const glm::dvec3 v(std::sin(thetaO) * std::cos(deltaPhi), std::sin(thetaO) * std::sin(deltaPhi), std::cos(thetaO));
@@ -239,7 +228,7 @@ glm::dvec3 closedForm(FitModel model, const Material& m, double thetaI, double t
     const double vh = glm::dot(v, h);
     const double g = vh > 0.0 ? std::min({1.0, 2.0 * nh * nv / vh, 2.0 * nh * nl / vh}) : 0.0;
     glm::dvec3 f;
-    for (int c = 0; c < 3; ++c) f[c] = fresnelComplex(std::clamp(vh, 0.0, 1.0), m.eta[c], m.k[c]);
+    for (int c = 0; c < 3; ++c) f[c] = measure::fresnel(vh, m.eta[c], m.k[c]);  // the gonioreflectometer's, in double
     return kd / kPi + ks * f * (d * g / (4.0 * nl * nv));
 }
 

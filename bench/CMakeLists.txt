@@ -64,4 +64,10 @@ if(BUILD_TESTING)
   add_test(NAME "bench-sh-irradiance runs (quick)" COMMAND bench-sh-irradiance --quick)
   add_test(NAME "bench-microfacet-vs-measured runs (quick)" COMMAND bench-microfacet-vs-measured --quick)
   add_test(NAME "bench-measure-noise runs (quick)" COMMAND bench-measure-noise --quick)
+  # cg-view's frame time, idle and beside a compile (view_frame_time.sh): quick, it runs
+  # 10 frames idle, with no load, so that the script and cg-view's output stay in step.
+  if(TARGET cg-view AND CG_HAVE_SOLUTIONS)
+    add_test(NAME "bench view_frame_time.sh runs (quick)"
+             COMMAND "${CMAKE_SOURCE_DIR}/bench/view_frame_time.sh" "${CMAKE_BINARY_DIR}" --quick)
+  endif()
 endif()

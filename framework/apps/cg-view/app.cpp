@@ -398,7 +398,9 @@ void App::drawViews(std::vector<View>& views, int fbWidth, int fbHeight) {
         const Rect rect = viewRect(side, sides, fbWidth, fbHeight);
         if (rect.width <= 0 || rect.height <= 0) continue;
         report(side, view.impl->draw(view.path, view.scene, targets_[side], rect.width, rect.height));
+        times_.mark(FrameStage::Scene);
         presenter_.present(targets_[side].texture(), rect, view.path == RenderPath::Software);
+        times_.mark(FrameStage::Present);
     }
     for (int side = sides; side < 2; ++side) report(side, "");
 }
@@ -451,16 +453,23 @@ void App::drawLobe3d(int fbWidth) {
 }
 
 int App::run() {
+    if (options_.printFrameTime) times_.timeStages([] { glFinish(); });
     while (!window_.shouldClose() && !stopRequested) {
         times_.frameStarted();
+        if (options_.orbitDegrees > 0.0f) {
+            orbit_.rotate(glm::radians(options_.orbitDegrees), 0.0f);
+            cameraMoved_ = true;
+        }
         window_.beginFrame();
         handleMouse();
         handleKeys();
+        times_.mark(FrameStage::Input);
         int fbWidth, fbHeight;
         window_.framebufferSize(fbWidth, fbHeight);
         attachTables(scene_);
         std::vector<View> current = views(fbWidth, fbHeight);
         reloadIfChanged(current);
+        times_.mark(FrameStage::Prepare);
         drawViews(current, fbWidth, fbHeight);
         // The views' bars first: ImGui stacks windows in the order they appear, and the
         // A4 panels a lecturer opened go over them.
@@ -470,7 +479,9 @@ int App::run() {
             drawA4Panels(fbWidth);
             drawLobe3d(fbWidth);
         }
+        times_.mark(FrameStage::Panel);
         window_.drawUi();
+        times_.mark(FrameStage::Ui);
         ++frame_;
         const bool last = options_.frames > 0 && frame_ >= options_.frames;
         if (last && !options_.screenshot.empty()) saveScreenshot(options_.screenshot);
@@ -486,7 +497,9 @@ int App::run() {
             std::printf("cg-view: first frame drawn\n");
             std::fflush(stdout);
         }
+        times_.mark(FrameStage::Readback);
         window_.swap();
+        times_.mark(FrameStage::Swap);
         if (last) break;
     }
     if (options_.printFrameTime) {
@@ -495,6 +508,7 @@ int App::run() {
         std::printf("frame time: mean %.2f ms, p95 %.2f ms over %zu frames (%dx%d, %s path%s, %s)\n", times_.mean(),
                     times_.p95(), times_.count(), fbWidth, fbHeight, toString(path_),
                     compare_ == Compare::None ? "" : ", side by side", showUi_ ? "panel shown" : "no panel");
+        std::printf("frame %s\n", times_.stageLine().c_str());
     }
     return 0;
 }

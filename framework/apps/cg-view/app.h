@@ -38,6 +38,7 @@ struct Options {
     int frames = 0;                // > 0: quit after this many frames
     std::string screenshot;        // with frames: the PNG written after the last frame
     bool printFrameTime = false;
+    float orbitDegrees = 0.0f;     // > 0: the camera turns this much about its target every frame (the bench)
     std::vector<std::string> panels;  // opened at the start: "poi", "sh"
     int shOrder = -1;                 // the SH panel's order at the start; -1: its default
     std::string shEnvironment;        // "sky" or "sun"; empty: the sky

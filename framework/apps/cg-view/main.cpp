@@ -45,7 +45,10 @@ int main(int argc, char** argv) {
     cli.add_option("--frames", o.frames, "quit after this many frames (scripted use)");
     cli.add_option("--screenshot", o.screenshot, "with --frames: save the window after the last frame as this PNG");
     cli.add_flag("--print-frame-time,--benchmark", o.printFrameTime,
-                 "print the mean and 95th percentile frame time at the end");
+                 "print the mean and 95th percentile frame time at the end, and each stage's");
+    cli.add_option("--orbit-demo", o.orbitDegrees,
+                   "turn the camera this many degrees about its target every frame (a frame-time bench "
+                   "where every frame differs)");
     cli.add_option("--panel", o.panels,
                    "open a panel at the start (repeatable): poi (a measured table in the plane of incidence, "
                    "with the fitted and the contract's model: A4T1, A4T2), sh (spherical harmonics, A4T3), lobe3d (f_r cos "

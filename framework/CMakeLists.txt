@@ -51,6 +51,7 @@ add_library(cg STATIC
   src/frame.cpp
   src/render.cpp
   src/environment.cpp
+  src/environment_light.cpp
   src/lobe.cpp
   src/brdf_table.cpp
   src/measure/height_field.cpp

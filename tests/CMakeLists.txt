@@ -91,6 +91,9 @@ cg_add_catch_test(test_variations SLOW)
 add_dependencies(test_variations cg-grade cg_course_solution ${CG_MUTANT_TARGETS})
 cg_add_catch_test(test_pipeline)
 add_dependencies(test_pipeline cg_course_solution cg_course_stubs)
+# The environment light: off, a graded scene as its reference; on, both paths alike.
+cg_add_catch_test(test_environment)
+add_dependencies(test_environment cg_course_solution)
 # The lecture demo's slide scenes and cg-view's demo list (compiled in: it needs no window).
 cg_add_catch_test(test_slide_scenes SLOW "${CMAKE_SOURCE_DIR}/framework/apps/cg-view/demo_list.cpp")
 add_dependencies(test_slide_scenes cg_course_solution)

@@ -30,6 +30,7 @@ Frame makeFrame(const Scene& scene, int width, int height) {
     frame.eye = scene.camera.eye;
     frame.ambient = scene.ambient;
     frame.background = scene.background;
+    frame.environment = scene.environment;
     for (const Light& light : scene.lights) {
         if (light.type == Light::Type::Point) {
             frame.pointLights.push_back({light.position, light.intensity});

@@ -311,7 +311,8 @@ namespace {
 // `path` names the scene in messages; mesh files are relative to `baseDir`.
 Scene readScene(const nlohmann::json& document, const std::string& path, const std::string& baseDir) {
     const json::Node root(document, path);
-    root.allowKeys({"image", "camera", "background", "ambient", "lights", "materials", "objects", "comment"});
+    root.allowKeys({"image", "camera", "background", "ambient", "lights", "environment", "materials", "objects",
+                    "comment"});
 
     Scene scene;
     scene.path = path;
@@ -367,6 +368,17 @@ Scene readScene(const nlohmann::json& document, const std::string& path, const s
             }
             scene.lights.push_back(light);
         }
+    }
+
+    if (root.has("environment")) {
+        // Outside the assignments' model (cg/environment_light.h): only a scene that asks.
+        const json::Node node = root.get("environment");
+        if (!node.isObject()) node.error("expected an object, e.g. {\"type\": \"sky\", \"intensity\": 1}");
+        node.allowKeys({"type", "intensity"});
+        const json::Node type = node.get("type");
+        if (type.string() != "sky") type.error("unknown environment type \"" + type.string() + "\"; expected sky");
+        scene.environment =
+            std::make_shared<const EnvironmentLight>(static_cast<float>(node.number("intensity", 1.0, 0.0, 1e3)));
     }
 
     std::map<std::string, int> materialIndex;

@@ -45,6 +45,8 @@ struct Frame {
     // L, towards the light (the scene file gives the direction the light travels).
     std::vector<PointLight> pointLights;
     std::vector<DirectionalLight> directionalLights;
+    // The scene's environment light, or null: both paths add its term (cg/environment_light.h).
+    std::shared_ptr<const EnvironmentLight> environment;
     std::vector<FrameObject> objects;
 };
 

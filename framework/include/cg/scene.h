@@ -2,6 +2,7 @@
 // A scene: camera, lights, materials and objects, read from a JSON scene file
 // (format: meshes/scenes/README.md). Errors name the file and the key path:
 // "meshes/scenes/x.json: objects[2].material.roughness: expected a number > 0, got -1".
+#include "cg/environment_light.h"
 #include "cg/material.h"
 #include "cg/measured.h"
 #include "cg/mesh.h"
@@ -79,6 +80,9 @@ struct Scene {
     glm::vec3 background{0.0f};
     glm::vec3 ambient{0.0f};  // ambient radiance L_a; the ambient term is ka · L_a
     std::vector<Light> lights;
+    // The environment light ("environment": cg/environment_light.h), baked when the scene
+    // is read; null (none, the default) in every graded scene.
+    std::shared_ptr<const EnvironmentLight> environment;
     std::vector<SceneMaterial> materials;
     std::vector<SceneObject> objects;
 };

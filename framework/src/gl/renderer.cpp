@@ -1,4 +1,5 @@
 #include "cg/gl/renderer.h"
+#include "cg/environment_light.h"
 #include "cg/reflection_models.h"
 
 #include <algorithm>
@@ -81,6 +82,15 @@ struct SceneRenderer::GpuTable {
     ~GpuTable() { glDeleteTextures(1, &texture); }
 };
 
+struct SceneRenderer::GpuEnvironment {
+    GLuint mirror = 0, filtered = 0;
+    std::shared_ptr<const EnvironmentLight> keepAlive;
+    ~GpuEnvironment() {
+        glDeleteTextures(1, &mirror);
+        glDeleteTextures(1, &filtered);
+    }
+};
+
 SceneRenderer::SceneRenderer(ShaderLibrary library, RendererOptions options)
     : library_(std::move(library)), options_(options) {}
 SceneRenderer::~SceneRenderer() = default;
@@ -148,6 +158,41 @@ const SceneRenderer::GpuTable& SceneRenderer::table(const FrameObject& object) {
     return *(tables_[source] = std::move(gpu));
 }
 
+// The baked maps as GL_RGB32F textures: the mirror level a 2D texture, the filtered levels
+// one 2D array (they share a size); no mipmaps. cg/environment_light.glsl reads texels with
+// texelFetch and filters them itself (it says why), so the filter state is only nearest.
+// Uploaded once per environment.
+const SceneRenderer::GpuEnvironment& SceneRenderer::environment(const std::shared_ptr<const EnvironmentLight>& source) {
+    auto it = environments_.find(source.get());
+    if (it != environments_.end()) return *it->second;
+    auto gpu = std::make_unique<GpuEnvironment>();
+    gpu->keepAlive = source;
+    const auto parameters = [](GLenum target) {
+        glTexParameteri(target, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+        glTexParameteri(target, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+        glTexParameteri(target, GL_TEXTURE_MAX_LEVEL, 0);
+    };
+    glPixelStorei(GL_UNPACK_ALIGNMENT, 4);
+    glActiveTexture(GL_TEXTURE0 + kEnvironmentMirrorUnit);
+    glGenTextures(1, &gpu->mirror);
+    glBindTexture(GL_TEXTURE_2D, gpu->mirror);
+    const LatLongMap& mirror = source->mirror();
+    glTexImage2D(GL_TEXTURE_2D, 0, GL_RGB32F, mirror.width, mirror.height, 0, GL_RGB, GL_FLOAT, mirror.texels.data());
+    parameters(GL_TEXTURE_2D);
+    glActiveTexture(GL_TEXTURE0 + kEnvironmentFilteredUnit);
+    glGenTextures(1, &gpu->filtered);
+    glBindTexture(GL_TEXTURE_2D_ARRAY, gpu->filtered);
+    const int w = EnvironmentLight::kFilteredWidth, h = EnvironmentLight::kFilteredHeight;
+    glTexImage3D(GL_TEXTURE_2D_ARRAY, 0, GL_RGB32F, w, h, EnvironmentLight::kFilteredLevels, 0, GL_RGB, GL_FLOAT, nullptr);
+    for (int level = 0; level < EnvironmentLight::kFilteredLevels; ++level) {
+        glTexSubImage3D(GL_TEXTURE_2D_ARRAY, 0, 0, 0, level, w, h, 1, GL_RGB, GL_FLOAT,
+                        source->filtered(level).texels.data());
+    }
+    parameters(GL_TEXTURE_2D_ARRAY);
+    glActiveTexture(GL_TEXTURE0);
+    return *(environments_[source.get()] = std::move(gpu));
+}
+
 std::vector<TodoHit> SceneRenderer::todos() const {
     std::vector<TodoHit> all;
     for (const auto& [key, program] : programs_) {
@@ -195,6 +240,34 @@ bool readsTable(const FrameObject& object) {
     return !object.mirror && object.reflectionModel == ReflectionModel::Tabulated && object.material.table != nullptr;
 }
 
+// Whether the framework adds the environment's term to this object (cg/environment_light.h):
+// only then are its stages wrapped (environmentWrapper), so a scene without one compiles
+// exactly the student's shaders.
+bool addsEnvironment(const Frame& frame, const FrameObject& object) {
+    return frame.environment && !object.mirror &&
+           environmentResponse(object.reflectionModel, object.material).kind != EnvironmentKind::None;
+}
+
+// The student's stage, renamed by the preprocessor, called from the framework's main,
+// which then adds the term where the stage lights: per pixel for Phong (at the varyings
+// the student's fragment stage reads), per vertex for Gouraud, at the face's centroid
+// with its normal for flat (the C++ twin is in raster/pipeline.cpp). The student's file
+// is unchanged and keeps its own file and line in messages.
+std::string environmentWrapper(const std::string& name, ShadingMode mode, bool vertexStage) {
+    std::string add;
+    if (mode == ShadingMode::Phong && !vertexStage) {
+        add = "    fragColour.rgb += cgEnvironmentTerm(vWorldPosition, vWorldNormal);\n";
+    } else if (mode == ShadingMode::Gouraud && vertexStage) {
+        add = "    vColour += cgEnvironmentTerm((uModel * vec4(aPosition, 1.0)).xyz, uNormalMatrix * aNormal);\n";
+    } else if (mode == ShadingMode::Flat && vertexStage) {
+        add = "    vColour += cgEnvironmentTerm((uModel * vec4(aCentroid, 1.0)).xyz, uNormalMatrix * aFaceNormal);\n";
+    } else {
+        return "#include \"" + name + "\"\n";
+    }
+    return "#define main cgStudentMain\n#include \"" + name +
+           "\"\n#undef main\n#include \"cg/environment_light.glsl\"\nvoid main() {\n    cgStudentMain();\n" + add + "}\n";
+}
+
 }  // namespace
 
 const SceneRenderer::Program& SceneRenderer::program(const Frame& frame, const FrameObject& object) {
@@ -216,12 +289,17 @@ const SceneRenderer::Program& SceneRenderer::program(const Frame& frame, const F
     }
     const bool tabulated = readsTable(object);
     if (tabulated) prologue += "#define CG_TABULATED 1\n";
+    const bool environment = addsEnvironment(frame, object);
+    if (environment) prologue += "#define CG_ENVIRONMENT 1\n";
     const std::string key = vertex + "|" + fragment + "|" + prologue;
     auto it = programs_.find(key);
     if (it != programs_.end()) return *it->second;
     // measured.glsl comes first, so that cg/brdf_dispatch.glsl (through the stage's own
     // includes) finds tabulatedBrdf defined; each file is included once.
     const auto assemble = [&](const std::string& name) {
+        if (environment) {
+            return library_.assembleText(environmentWrapper(name, object.shading, name == vertex), name, prologue);
+        }
         if (!tabulated) return library_.assemble(name, prologue);
         return library_.assembleText("#include \"measured.glsl\"\n#include \"" + name + "\"\n", name, prologue);
     };
@@ -341,6 +419,19 @@ void SceneRenderer::draw(const Frame& frame) {
         glUniform3fv(p.uniform("uMaterial.k"), 1, glm::value_ptr(m.k));
         glUniform2fv(p.uniform("uMaterial.alpha"), 1, glm::value_ptr(m.alpha));
         if (readsTable(object)) bindBrdfTable(p.id, table(object).texture, *m.table, kBrdfTableUnit);
+        if (addsEnvironment(frame, object)) {
+            const GpuEnvironment& env = environment(frame.environment);
+            const EnvironmentResponse response = environmentResponse(object.reflectionModel, m);
+            glActiveTexture(GL_TEXTURE0 + kEnvironmentMirrorUnit);
+            glBindTexture(GL_TEXTURE_2D, env.mirror);
+            glActiveTexture(GL_TEXTURE0 + kEnvironmentFilteredUnit);
+            glBindTexture(GL_TEXTURE_2D_ARRAY, env.filtered);
+            glActiveTexture(GL_TEXTURE0);
+            glUniform1i(p.uniform("uEnvMirror"), kEnvironmentMirrorUnit);
+            glUniform1i(p.uniform("uEnvFiltered"), kEnvironmentFilteredUnit);
+            glUniform1i(p.uniform("uEnvKind"), static_cast<int>(response.kind));
+            glUniform1f(p.uniform("uEnvLevel"), response.level);
+        }
 
         for (size_t i = 0; i < frame.pointLights.size(); ++i) {
             const std::string index = "[" + std::to_string(i) + "]";

@@ -1,6 +1,7 @@
 #include "cg/raster/pipeline.h"
 
 #include "cg/environment.h"
+#include "cg/environment_light.h"
 #include "cg/parallel.h"
 #include "cg/math.h"
 
@@ -16,6 +17,13 @@ struct DrawData {
     const CourseApi* api = nullptr;
     ShadingUniforms uniforms;
     std::vector<glm::vec3> triangleColours;  // flat
+    // The scene's environment light and how this object answers it; null where the scene
+    // has none (cg/environment_light.h: the framework's term, added to the stages' colour).
+    const EnvironmentLight* environment = nullptr;
+    EnvironmentResponse environmentResponse;
+    glm::vec3 environmentTerm(glm::vec3 p, glm::vec3 n) const {
+        return cg::environmentTerm(*environment, environmentResponse, uniforms.material, p, n, uniforms.eye);
+    }
 };
 
 glm::vec3 flatFragment(const float*, uint32_t triangle, const void* user) {
@@ -30,6 +38,14 @@ glm::vec3 phongFragment(const float* a, uint32_t, const void* user) {
     v.worldPosition = glm::vec3(a[0], a[1], a[2]);
     v.worldNormal = glm::vec3(a[3], a[4], a[5]);
     return d.api->phongFragment(d.uniforms, v);
+}
+
+// The same plus the environment's term at the interpolated position and normal that the
+// module's fragment stage was given (cg/phong.frag's wrapper on the GL path).
+glm::vec3 phongEnvironmentFragment(const float* a, uint32_t triangle, const void* user) {
+    const DrawData& d = *static_cast<const DrawData*>(user);
+    return phongFragment(a, triangle, user) +
+           d.environmentTerm(glm::vec3(a[0], a[1], a[2]), glm::vec3(a[3], a[4], a[5]));
 }
 
 // Assignment 1's lit sphere, as cg/mirror.frag draws it: a Lambert base lit by the
@@ -91,6 +107,11 @@ Image SoftwareRenderer::render(const Frame& frame) {
         data->api = &api;
         data->uniforms = shadingUniforms(frame, object);
         const ShadingUniforms& u = data->uniforms;
+        if (frame.environment && !object.mirror) {
+            data->environmentResponse = environmentResponse(object.reflectionModel, object.material);
+            if (data->environmentResponse.kind != EnvironmentKind::None) data->environment = frame.environment.get();
+        }
+        const DrawData& draw = *data;
 
         const Mesh& mesh = *object.mesh;
         std::vector<Vertex> vertices(mesh.positions.size());
@@ -113,6 +134,20 @@ Image SoftwareRenderer::render(const Frame& frame) {
                     data->triangleColours[t] = api.flatColour(u, mesh.positions[tri.x], mesh.positions[tri.y],
                                                               mesh.positions[tri.z]);
                 });
+                if (draw.environment) {
+                    // At the centroid with the face normal, where the flat stage lights the
+                    // triangle (the GL path uploads the same centroid and normal).
+                    parallelFor(mesh.triangles.size(), [&](size_t t) {
+                        const glm::uvec3 tri = mesh.triangles[t];
+                        const glm::vec3 p[3] = {mesh.positions[tri.x], mesh.positions[tri.y], mesh.positions[tri.z]};
+                        const glm::vec3 c = glm::cross(p[1] - p[0], p[2] - p[0]);
+                        const float length = glm::length(c);
+                        const glm::vec3 n = length > 0.0f ? c / length : glm::vec3(0.0f);
+                        const glm::vec3 centroid = (p[0] + p[1] + p[2]) / 3.0f;
+                        data->triangleColours[t] += draw.environmentTerm(glm::vec3(object.model * glm::vec4(centroid, 1.0f)),
+                                                                         u.normalMatrix * n);
+                    });
+                }
                 options.attributeCount = 0;
                 fragment = flatFragment;
                 break;
@@ -121,7 +156,13 @@ Image SoftwareRenderer::render(const Frame& frame) {
                 parallelFor(vertices.size(), [&](size_t i) {
                     const Varyings out = api.gouraudVertex(u, vertexInput(i));
                     vertices[i].clip = out.clipPosition;
-                    for (int c = 0; c < 3; ++c) vertices[i].attributes[c] = out.colour[c];
+                    glm::vec3 colour = out.colour;
+                    if (draw.environment) {  // per vertex, where Gouraud lights
+                        const VertexInput in = vertexInput(i);
+                        colour += draw.environmentTerm(glm::vec3(object.model * glm::vec4(in.position, 1.0f)),
+                                                       u.normalMatrix * in.normal);
+                    }
+                    for (int c = 0; c < 3; ++c) vertices[i].attributes[c] = colour[c];
                 });
                 options.attributeCount = 3;
                 fragment = gouraudFragment;
@@ -149,7 +190,7 @@ Image SoftwareRenderer::render(const Frame& frame) {
                             vertices[i].attributes[3 + c] = out.worldNormal[c];
                         }
                     });
-                    fragment = phongFragment;
+                    fragment = draw.environment ? phongEnvironmentFragment : phongFragment;
                 }
                 options.attributeCount = 6;
                 break;

@@ -54,6 +54,11 @@ unsigned uploadBrdfTable(const BrdfTable& table, int unit = kBrdfTableUnit);
 // and uBrdfPhiCount; the program must be in use.
 void bindBrdfTable(unsigned program, unsigned texture, const BrdfTable& table, int unit = kBrdfTableUnit);
 
+// The environment light's maps (cg/environment_light.h): the mirror level and the array of
+// filtered levels, on units of their own.
+inline constexpr int kEnvironmentMirrorUnit = 2;
+inline constexpr int kEnvironmentFilteredUnit = 3;
+
 class SceneRenderer {
 public:
     explicit SceneRenderer(ShaderLibrary library, RendererOptions options = {});
@@ -80,10 +85,13 @@ private:
     struct Program;
     struct GpuMesh;
     struct GpuTable;
+    struct GpuEnvironment;
     const Program& program(const Frame& frame, const FrameObject& object);
     const GpuMesh& mesh(const std::shared_ptr<const Mesh>& mesh, bool perTriangle);
     // A Tabulated object's table as a 3D texture, uploaded once per table.
     const GpuTable& table(const FrameObject& object);
+    // The scene's environment light as textures, uploaded once per environment.
+    const GpuEnvironment& environment(const std::shared_ptr<const EnvironmentLight>& source);
 
     ShaderLibrary library_;
     RendererOptions options_;
@@ -91,6 +99,7 @@ private:
     std::map<std::pair<const Mesh*, bool>, std::unique_ptr<GpuMesh>> meshes_;
     std::map<const BrdfTable*, std::unique_ptr<GpuTable>> tables_;  // tables a frame object owns
     std::vector<std::unique_ptr<GpuTable>> transientTables_;       // the others, for one draw
+    std::map<const EnvironmentLight*, std::unique_ptr<GpuEnvironment>> environments_;
 };
 
 }  // namespace cg::gl

@@ -140,6 +140,9 @@ target_link_libraries(test_image_explain PRIVATE cg_grader)
 # The virtual gonioreflectometer and the .cgbrdf table it writes (cg/measure.h, cg/brdf_table.h).
 cg_add_catch_test(test_measure)
 cg_add_catch_test(test_brdf_table)
+# cg-view's "same physical material" across models (compiled in: pure functions, no window).
+cg_add_catch_test(test_material_match "${CMAKE_SOURCE_DIR}/framework/apps/cg-view/material_match.cpp")
+target_include_directories(test_material_match PRIVATE "${CMAKE_SOURCE_DIR}/framework/apps/cg-view")
 
 # Issue-5 areas, each in its own file (tests/cmake/*.cmake): bad inputs and fuzzing,
 # reports, the staff workflow, hostile submissions, the viewer.

@@ -3,10 +3,13 @@
 // start and saved while it runs). Each test warns and passes where xvfb-run is missing.
 #include "cg/image_compare.h"
 #include "cg/runtime_config.h"
+#include "cg/scene.h"
+#include "material_match.h"
 #include "test_support.h"
 
 #include <chrono>
 #include <glm/glm.hpp>
+#include <nlohmann/json.hpp>
 #include <thread>
 
 namespace {
@@ -466,4 +469,92 @@ TEST_CASE("panel offers only the parameters the model uses, and says mixed for m
           "cg-view: panel: object all objects (mixed); model blinn-phong; parameters kd, ks, shininess");
     CHECK(panelLine(quoted(sourcePath("meshes/scenes/a3_materials.json"))) ==
           "cg-view: panel: object all objects (mixed); model mixed; parameters none (mixed models)");
+}
+
+// Side by side of two models, each side with its own parameters (--right, --match): each
+// half of the window is cg-render's image of the bunny with that side's material.
+namespace {
+
+// The bunny scene with its one material replaced, written into `dir` (the mesh's path
+// made absolute: the copy lives elsewhere).
+std::string bunnyWith(const std::string& dir, const std::string& name, cg::ReflectionModel model, const cg::Material& m) {
+    nlohmann::json scene = nlohmann::json::parse(cg::test::readText(sourcePath("meshes/scenes/a3_bunny.json")));
+    scene["objects"][0]["mesh"] = sourcePath("meshes/obj/bunny.obj");
+    const auto rgb = [](glm::vec3 c) { return nlohmann::json::array({c.x, c.y, c.z}); };
+    scene["materials"]["plastic"] = {{"model", cg::toString(model)}, {"ka", rgb(m.ka)},       {"kd", rgb(m.kd)},
+                                     {"ks", rgb(m.ks)},              {"shininess", m.shininess}, {"roughness", m.roughness},
+                                     {"eta", rgb(m.eta)},            {"k", rgb(m.k)}};
+    const std::string path = dir + "/" + name + ".json";
+    cg::test::writeText(path, scene.dump(2));
+    return path;
+}
+
+// cg-view's two halves (256x256 each, the bunny's own size) for these arguments.
+std::pair<cg::Image, cg::Image> halves(const std::string& dir, const std::string& name, const std::string& arguments) {
+    const std::string shot = dir + "/" + name + ".png";
+    const cg::test::CommandResult r =
+        view(quoted(sourcePath("meshes/scenes/a3_bunny.json")) + " --impl " + implementation() + " --compare models " +
+             arguments + " --no-ui --size 512x256 --frames 3 --screenshot " + quoted(shot));
+    INFO(r.output);
+    REQUIRE(r.exitCode == 0);
+    const cg::Image window = cg::readPng(shot);
+    REQUIRE(window.width == 512);
+    return {crop(window, 0, 256), crop(window, 256, 256)};
+}
+
+double flipMean(const cg::Image& a, const cg::Image& b) { return cg::compareImages(a, b).flipMean; }
+
+}  // namespace
+
+TEST_CASE("compare models: each side its own parameters, each half what cg-render renders of it", "[viewer]") {
+    if (!haveXvfb() || !haveHeadlessGl()) return;
+    const std::string dir = cg::test::tempDir("viewer_compare_params");
+    const cg::SceneMaterial left = cg::loadScene(sourcePath("meshes/scenes/a3_bunny.json")).materials.front();
+    const auto [leftHalf, rightHalf] = halves(dir, "view", "--compare-model cook-torrance --right ks=1,m=0.12,eta=2.2");
+    requireSame(leftHalf, offscreen(sourcePath("meshes/scenes/a3_bunny.json"), "gl", 256, 256, dir + "/left.png"),
+                "left, the scene's blinn-phong-normalized");
+    // The right: the left's parameters (kd, ka) with --right's over them, in Cook-Torrance.
+    cg::Material right = left.params;
+    right.ks = glm::vec3(1.0f);
+    right.roughness = 0.12f;
+    right.eta = glm::vec3(2.2f);
+    const std::string rightScene = bunnyWith(dir, "right", cg::ReflectionModel::CookTorrance, right);
+    requireSame(rightHalf, offscreen(rightScene, "gl", 256, 256, dir + "/right.png"), "right, cook-torrance");
+    // Two materials: the halves differ where the highlights are, by more than requireSame
+    // lets two renders of one material differ.
+    const cg::ImageComparison between = cg::compareImages(leftHalf, rightHalf);
+    INFO("left against right: FLIP mean " << between.flipMean << ", max abs " << between.maxAbs);
+    CHECK(between.flipMean > 0.01);
+    CHECK(between.maxAbs > 0.1);
+}
+
+TEST_CASE("compare models --match: the left's material in Cook-Torrance, closer to it than a copy", "[viewer]") {
+    if (!haveXvfb() || !haveHeadlessGl()) return;
+    const std::string dir = cg::test::tempDir("viewer_compare_match");
+    const cg::SceneMaterial left = cg::loadScene(sourcePath("meshes/scenes/a3_bunny.json")).materials.front();
+    const auto [leftHalf, matched] = halves(dir, "match", "--compare-model cook-torrance --match");
+    const cg::Material params = cg::view::matchMaterial(left.model, left.params, cg::ReflectionModel::CookTorrance);
+    const std::string scene = bunnyWith(dir, "matched", cg::ReflectionModel::CookTorrance, params);
+    requireSame(matched, offscreen(scene, "gl", 256, 256, dir + "/matched.png"), "right, matched cook-torrance");
+    // The copy of the left's parameters (ks 0.2 as Cook-Torrance's scale of F ~ 0.04) shows
+    // almost no highlight; the match shows the left's: it is the nearer picture of the two.
+    const auto [leftAgain, copied] = halves(dir, "copy", "--compare-model cook-torrance");
+    const double matchedFlip = flipMean(leftHalf, matched), copiedFlip = flipMean(leftAgain, copied);
+    INFO("FLIP mean against the left: matched " << matchedFlip << ", copied " << copiedFlip);
+    CHECK(matchedFlip > 0.0);
+    CHECK(matchedFlip < 0.5 * copiedFlip);
+}
+
+TEST_CASE("compare models: --match and --right refused where they mean nothing, naming why", "[viewer]") {
+    if (!haveXvfb()) return;
+    const std::string bunny = quoted(sourcePath("meshes/scenes/a3_bunny.json")) + " --impl " + implementation();
+    cg::test::CommandResult r = view(bunny + " --compare models --compare-model ward --match --frames 1");
+    CHECK(r.exitCode == 1);
+    CHECK(contains(r.output, "from blinn-phong-normalized to ward"));
+    r = view(bunny + " --compare models --right gloss=1 --frames 1");
+    CHECK(r.exitCode == 1);
+    CHECK(contains(r.output, "--right gloss=1: no such parameter"));
+    r = view(bunny + " --match --frames 1");
+    CHECK(r.exitCode == 1);
+    CHECK(contains(r.output, "need --compare models"));
 }

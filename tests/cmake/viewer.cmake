@@ -4,6 +4,9 @@
 if(TARGET cg-view)
   cg_add_catch_test(test_viewer)
   add_dependencies(test_viewer cg-view cg-render cg_course cg_course_stubs)
+  # The "compare" cases render the right side's matched material as cg-view computes it.
+  target_sources(test_viewer PRIVATE "${CMAKE_SOURCE_DIR}/framework/apps/cg-view/material_match.cpp")
+  target_include_directories(test_viewer PRIVATE "${CMAKE_SOURCE_DIR}/framework/apps/cg-view")
   if(CG_HAVE_SOLUTIONS)
     add_dependencies(test_viewer cg_course_solution)
     # The 3D lobe's samples (lobe3d.cpp, compiled in; ImGui, through the backends target, only to link its drawing) on

@@ -17,6 +17,7 @@ add_executable(cg-view
   incidence_panel.cpp
   lobe3d.cpp
   lobe_plot.cpp
+  material_match.cpp
   orbit_camera.cpp
   panel.cpp
   scene_view.cpp

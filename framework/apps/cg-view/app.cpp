@@ -1,4 +1,5 @@
 #include "app.h"
+#include "material_match.h"
 
 #include "cg/error.h"
 #include "cg/reflection_models.h"
@@ -86,6 +87,15 @@ App::App(const Options& options)
     showUi_ = !options.noUi;
     for (const std::string& panel : options.panels) {
         if (panel == "sh") sh_.open = true;
+    // The right view's own parameters: a copy of the left's, then matched, then --right's.
+    if ((options.match || !options.rightParams.empty()) && compare_ != Compare::Models) {
+        throw Error("--match and --right set the right view's material: they need --compare models");
+    }
+    if (compare_ == Compare::Models) startRight();
+    if (options.match) matchRight();
+    if (!options.rightParams.empty()) {
+        for (int m : selectedMaterials()) applyParams(options.rightParams, right_[static_cast<size_t>(m)].params);
+    }
         else if (panel == "poi") poi_.open = true;
         else if (panel == "lobe3d") lobe3d_.open = true;
         else throw Error("--panel " + panel + ": expected poi, sh or lobe3d");
@@ -213,7 +223,25 @@ std::vector<int> App::selectedMaterials() const {
 }
 
 void App::setModel(ReflectionModel model) {
-    for (int m : selectedMaterials()) scene_.materials[static_cast<size_t>(m)].model = model;
+    for (int m : selectedMaterials()) editedMaterials()[static_cast<size_t>(m)].model = model;
+}
+
+std::vector<SceneMaterial>& App::editedMaterials() {
+    return compare_ == Compare::Models && editRight_ && !right_.empty() ? right_ : scene_.materials;
+}
+
+void App::startRight() {
+    right_ = scene_.materials;
+    for (int m : selectedMaterials()) right_[static_cast<size_t>(m)].model = compareModel_;
+}
+
+// Throws, naming the pair, where a selected material's two models have no mapping.
+void App::matchRight() {
+    for (int i : selectedMaterials()) {
+        const SceneMaterial& left = scene_.materials[static_cast<size_t>(i)];
+        SceneMaterial& right = right_[static_cast<size_t>(i)];
+        right.params = matchMaterial(left.model, left.params, right.model);
+    }
 }
 
 void App::setShading(ShadingMode mode) {
@@ -297,7 +325,7 @@ void App::handleKeys() {
     if (typing) return;
     const std::vector<int> materials = selectedMaterials();
     if (model && !materials.empty()) {
-        setModel(nextModel(scene_.materials[static_cast<size_t>(materials.front())].model, shift ? -1 : 1));
+        setModel(nextModel(editedMaterials()[static_cast<size_t>(materials.front())].model, shift ? -1 : 1));
     }
     if (shading && !selectedObjects().empty()) {
         const ShadingMode mode = scene_.objects[static_cast<size_t>(selectedObjects().front())].shading;
@@ -340,7 +368,7 @@ std::vector<App::View> App::views(int fbWidth, int fbHeight) const {
     switch (compare_) {
         case Compare::None: return views;
         case Compare::Models:
-            for (int m : selectedMaterials()) right.scene.materials[static_cast<size_t>(m)].model = compareModel_;
+            right.scene.materials = right_;  // run() starts it before the first such frame
             break;
         case Compare::Implementations:
             right.impl = &self->implementation(compareImpl_);
@@ -351,9 +379,15 @@ std::vector<App::View> App::views(int fbWidth, int fbHeight) const {
     }
     self->attachTables(right.scene);
     right.label = right.impl->name() + " | " + toString(right.path);
-    if (compare_ == Compare::Models) {
-        views.front().label += std::string(" | ") + (selectedMaterials().empty() ? "" : toString(scene_.materials[static_cast<size_t>(selectedMaterials().front())].model));
-        right.label += std::string(" | ") + toString(compareModel_);
+    // Each side's model and, on a second line, the parameters in which it differs from the
+    // other side (of the first selected material, as the panel shows it).
+    if (compare_ == Compare::Models && !selectedMaterials().empty()) {
+        const size_t i = static_cast<size_t>(selectedMaterials().front());
+        const SceneMaterial &l = scene_.materials[i], &r = right_[i];
+        const std::string leftDiffers = differingParams(l.model, l.params, r.model, r.params),
+                          rightDiffers = differingParams(r.model, r.params, l.model, l.params);
+        views.front().label += std::string(" | ") + toString(l.model) + (leftDiffers.empty() ? "" : "\n" + leftDiffers);
+        right.label += std::string(" | ") + toString(r.model) + (rightDiffers.empty() ? "" : "\n" + rightDiffers);
     }
     views.push_back(right);
     return views;
@@ -423,7 +457,9 @@ void App::drawOverlays(const std::vector<View>& views) {
         const View& view = views[static_cast<size_t>(side)];
         const float height = static_cast<float>(rect.height) / scale.y;
         // --no-ui is the picture alone.
-        if (showUi_) drawTodoBar(view.impl->todos(view.path), topLeft.x, 24.0f, width, side);
+        // Under the label, which side by side of two models is two lines.
+        const float todoY = 11.0f + ImGui::CalcTextSize(view.label.c_str()).y;
+        if (showUi_) drawTodoBar(view.impl->todos(view.path), topLeft.x, todoY, width, side);
         drawErrorBar(errors_[side], topLeft.x, 0.0f, width, height, errorExpanded_[side], side);
     }
 }
@@ -510,6 +546,7 @@ int App::run() {
                     compare_ == Compare::None ? "" : ", side by side", showUi_ ? "panel shown" : "no panel");
         std::printf("frame %s\n", times_.stageLine().c_str());
     }
+        if (compare_ == Compare::Models && right_.empty()) startRight();
     return 0;
 }
 

@@ -2,6 +2,7 @@
 // the plots, and the keys.
 #include "app.h"
 #include "lobe_plot.h"
+#include "material_match.h"
 
 #include "cg/reflection_models.h"
 
@@ -29,33 +30,6 @@ bool modelCombo(const char* label, ReflectionModel& model, const char* preview =
         ImGui::EndCombo();
     }
     return changed;
-}
-
-// The fields of cg::Material a model's f_r reads (the contract's functions, and
-// cg/mirror.frag for the mirror): the panel offers only these, so that a slider never
-// moves without changing the picture. A model added to cg/reflection_models.h is a
-// -Wswitch warning here until its row is written.
-struct UsedParams {
-    bool kd = false, ks = false, shininess = false;
-    bool microfacet = false;  // Cook-Torrance: roughness (Beckmann m), eta and k (Fresnel)
-    bool alpha = false;       // Ward's two roughnesses
-    bool table = false;       // the measured table, and nothing else
-};
-
-UsedParams usedParams(ReflectionModel model) {
-    UsedParams p;
-    switch (model) {
-        case ReflectionModel::Lambert: p.kd = true; break;
-        case ReflectionModel::Phong:
-        case ReflectionModel::PhongNormalized:
-        case ReflectionModel::BlinnPhong:
-        case ReflectionModel::BlinnPhongNormalized: p.kd = p.ks = p.shininess = true; break;
-        case ReflectionModel::CookTorrance: p.kd = p.ks = p.microfacet = true; break;
-        case ReflectionModel::Ward: p.kd = p.ks = p.alpha = true; break;
-        case ReflectionModel::Tabulated: p.table = true; break;
-        case ReflectionModel::Mirror: p.kd = p.ks = true; break;  // ks: the mirror's colour
-    }
-    return p;
 }
 
 const char* kKeys =
@@ -106,15 +80,44 @@ void App::drawPanel(int fbWidth, int fbHeight) {
     }
     compare_ = static_cast<Compare>(compare);
     if (compare_ == Compare::Implementations) ImGui::TextDisabled("right: %s", compareImpl_.c_str());
-    if (compare_ == Compare::Models) modelCombo("right model", compareModel_);
+    if (compare_ == Compare::Models) {
+        if (right_.empty()) startRight();
+        // Each side its own material: the sliders, the model menu and M edit the side picked.
+        int side = editRight_ ? 1 : 0;
+        ImGui::TextUnformatted("edit:");
+        ImGui::SameLine();
+        ImGui::RadioButton("left", &side, 0);
+        ImGui::SameLine();
+        ImGui::RadioButton("right", &side, 1);
+        editRight_ = side == 1;
+        bool matchable = !selectedMaterials().empty();
+        for (int i : selectedMaterials()) {
+            matchable &= canMatch(scene_.materials[static_cast<size_t>(i)].model, right_[static_cast<size_t>(i)].model);
+        }
+        ImGui::SameLine();
+        if (!matchable) ImGui::BeginDisabled();
+        if (ImGui::Button("match left")) matchRight();
+        if (!matchable) ImGui::EndDisabled();
+        if (ImGui::IsItemHovered(ImGuiHoveredFlags_AllowWhenDisabled)) {
+            ImGui::SetTooltip(
+                "The right side as the same physical material as the left, in its own model:\n"
+                "the highlight's width, Beckmann m = sqrt(2/(n+2)) for Blinn-Phong's n (Walter et al. 2007,\n"
+                "between the normalized distributions; a normalization scales a lobe's height, not its\n"
+                "width, so blinn-phong and blinn-phong-normalized get the same m), and the specular albedo\n"
+                "at normal incidence: Cook-Torrance gets ks = 1, k = 0 and the dielectric eta whose F0 is\n"
+                "that albedo (ks for blinn-phong-normalized, ks / C(n) for blinn-phong).\n"
+                "Known: blinn-phong, blinn-phong-normalized and cook-torrance among themselves.");
+        }
+    }
 
     // What is edited. Each object's entry says its own mode and model; "all objects"
     // says "mixed" where they differ, and then shows no one object's values as all's.
     ImGui::Separator();
     const std::vector<int> objects = selectedObjects();
     const std::vector<int> materials = selectedMaterials();
+    std::vector<SceneMaterial>& edit = editedMaterials();
     const auto objectModel = [&](int i) {
-        return scene_.materials[static_cast<size_t>(scene_.objects[static_cast<size_t>(i)].material)].model;
+        return edit[static_cast<size_t>(scene_.objects[static_cast<size_t>(i)].material)].model;
     };
     bool mixedModes = false, mixedModels = false;
     for (int i : objects) {
@@ -157,7 +160,7 @@ void App::drawPanel(int fbWidth, int fbHeight) {
     if (!materials.empty()) {
         // The first selected material is shown; an edit is written to every selected one:
         // the model alone from the model menu, the parameters from their sliders.
-        SceneMaterial edited = scene_.materials[static_cast<size_t>(materials.front())];
+        SceneMaterial edited = edit[static_cast<size_t>(materials.front())];
         const bool modelChanged = modelCombo("model", edited.model, mixedModels ? "mixed" : nullptr);
         bool tableChanged = false, changed = false;
         Material& m = edited.params;
@@ -192,14 +195,15 @@ void App::drawPanel(int fbWidth, int fbHeight) {
             }
         }
         for (int i : materials) {
-            SceneMaterial& target = scene_.materials[static_cast<size_t>(i)];
+            SceneMaterial& target = edit[static_cast<size_t>(i)];
             if (modelChanged) target.model = edited.model;
             if (changed) target.params = m;
             if ((modelChanged || tableChanged) && edited.model == ReflectionModel::Tabulated) target.table = edited.table;
         }
-        if (modelChanged || tableChanged || changed) attachTables(scene_);
+        if (modelChanged || tableChanged || changed) attachTables(scene_);  // the right's: in views()
         // Once per change, so that a script (and the tests) can read what the panel offers.
-        const std::string line = "cg-view: panel: object " + current + "; model " +
+        const std::string side = compare_ != Compare::Models ? "" : editRight_ ? "edit right; " : "edit left; ";
+        const std::string line = "cg-view: panel: " + side + "object " + current + "; model " +
                                  (mixedModels ? std::string("mixed") : toString(edited.model)) + "; parameters " + shown;
         if (line != panelLine_) {
             panelLine_ = line;
@@ -230,26 +234,31 @@ void App::drawPlots() {
     struct Lobe {
         Implementation* impl;
         ReflectionModel model;
+        Material params;  // side by side of two models: each side's own
         std::string label;
         unsigned colour;
     };
-    std::vector<Lobe> lobes{{&implementation(impl_), material.model, impl_ + ": " + toString(material.model),
-                             IM_COL32(235, 90, 80, 255)}};
-    if (compare_ == Compare::Models) {
-        lobes.push_back({&implementation(impl_), compareModel_, toString(compareModel_), IM_COL32(90, 170, 255, 255)});
-    } else if (compare_ == Compare::Implementations) {
-        lobes.push_back({&implementation(compareImpl_), material.model, compareImpl_ + ": " + toString(material.model),
+    std::vector<Lobe> lobes{{&implementation(impl_), material.model, material.params,
+                             impl_ + ": " + toString(material.model), IM_COL32(235, 90, 80, 255)}};
+    if (compare_ == Compare::Models && !right_.empty()) {
+        const SceneMaterial& right = right_[static_cast<size_t>(materials.front())];
+        lobes.push_back({&implementation(impl_), right.model, right.params, std::string("right: ") + toString(right.model),
                          IM_COL32(90, 170, 255, 255)});
+    } else if (compare_ == Compare::Implementations) {
+        lobes.push_back({&implementation(compareImpl_), material.model, material.params,
+                         compareImpl_ + ": " + toString(material.model), IM_COL32(90, 170, 255, 255)});
     }
     // Recomputed only when what they show changes: the spheres cost ~10^4 BRDF calls each.
-    std::string key = std::to_string(incidence_);
-    for (const Lobe& lobe : lobes) key += "|" + lobe.impl->name() + ":" + toString(lobe.model);
-    const Material& p = material.params;
-    const float fields[] = {p.ka.x, p.ka.y, p.ka.z, p.kd.x, p.kd.y, p.kd.z, p.ks.x, p.ks.y, p.ks.z, p.shininess,
-                            p.roughness, p.eta.x, p.eta.y, p.eta.z, p.k.x, p.k.y, p.k.z, p.alpha.x, p.alpha.y,
-                            scene_.ambient.x, scene_.ambient.y, scene_.ambient.z};
-    for (float f : fields) key += "," + std::to_string(f);
-    key += p.table ? "|table " + std::to_string(reinterpret_cast<std::uintptr_t>(p.table)) : "";
+    std::string key = std::to_string(incidence_) + "," + std::to_string(scene_.ambient.x) + "," +
+                      std::to_string(scene_.ambient.y) + "," + std::to_string(scene_.ambient.z);
+    for (const Lobe& lobe : lobes) {
+        key += "|" + lobe.impl->name() + ":" + toString(lobe.model);
+        const Material& p = lobe.params;
+        const float fields[] = {p.ka.x, p.ka.y, p.ka.z, p.kd.x, p.kd.y, p.kd.z, p.ks.x, p.ks.y, p.ks.z, p.shininess,
+                                p.roughness, p.eta.x, p.eta.y, p.eta.z, p.k.x, p.k.y, p.k.z, p.alpha.x, p.alpha.y};
+        for (float f : fields) key += "," + std::to_string(f);
+        key += p.table ? "|table " + std::to_string(reinterpret_cast<std::uintptr_t>(p.table)) : "";
+    }
     if (key != plotKey_) {
         plotKey_ = key;
         plotCurves_.clear();
@@ -258,8 +267,8 @@ void App::drawPlots() {
             for (size_t i = 0; i < lobes.size(); ++i) {
                 const CourseModule& course = lobes[i].impl->course();
                 plotCurves_.push_back(
-                    lobeCurve(course, lobes[i].model, p, incidence_, lobes[i].label, lobes[i].colour));
-                spheres_[i].upload(litSphere(course, lobes[i].model, p, incidence_, scene_.ambient, 96));
+                    lobeCurve(course, lobes[i].model, lobes[i].params, incidence_, lobes[i].label, lobes[i].colour));
+                spheres_[i].upload(litSphere(course, lobes[i].model, lobes[i].params, incidence_, scene_.ambient, 96));
             }
         } catch (const Error& e) {
             plotError_ = e.what();

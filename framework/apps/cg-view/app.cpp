@@ -84,9 +84,6 @@ App::App(const Options& options)
     } else if (!scene_.materials.empty()) {
         compareModel_ = nextModel(scene_.materials.front().model, 1);
     }
-    showUi_ = !options.noUi;
-    for (const std::string& panel : options.panels) {
-        if (panel == "sh") sh_.open = true;
     // The right view's own parameters: a copy of the left's, then matched, then --right's.
     if ((options.match || !options.rightParams.empty()) && compare_ != Compare::Models) {
         throw Error("--match and --right set the right view's material: they need --compare models");
@@ -96,6 +93,9 @@ App::App(const Options& options)
     if (!options.rightParams.empty()) {
         for (int m : selectedMaterials()) applyParams(options.rightParams, right_[static_cast<size_t>(m)].params);
     }
+    showUi_ = !options.noUi;
+    for (const std::string& panel : options.panels) {
+        if (panel == "sh") sh_.open = true;
         else if (panel == "poi") poi_.open = true;
         else if (panel == "lobe3d") lobe3d_.open = true;
         else throw Error("--panel " + panel + ": expected poi, sh or lobe3d");
@@ -503,6 +503,7 @@ int App::run() {
         int fbWidth, fbHeight;
         window_.framebufferSize(fbWidth, fbHeight);
         attachTables(scene_);
+        if (compare_ == Compare::Models && right_.empty()) startRight();
         std::vector<View> current = views(fbWidth, fbHeight);
         reloadIfChanged(current);
         times_.mark(FrameStage::Prepare);
@@ -546,7 +547,6 @@ int App::run() {
                     compare_ == Compare::None ? "" : ", side by side", showUi_ ? "panel shown" : "no panel");
         std::printf("frame %s\n", times_.stageLine().c_str());
     }
-        if (compare_ == Compare::Models && right_.empty()) startRight();
     return 0;
 }
 

@@ -29,9 +29,9 @@ struct Options {
     std::string path = "gl";
     std::string compare = "none";  // none, models, impl, path
     std::string compareModel;      // the right view's model for --compare models
-    std::string compareImpl = "solution";
     std::string rightParams;       // --right: the right view's parameters, "ks=1,m=0.2" (material_match.h)
     bool match = false;            // --match: the right view's material the left's in its model (material_match.h)
+    std::string compareImpl = "solution";
     std::string shaderDir;         // searched first for student shader files
     std::string model, shading;    // override every object's, at the start
     int width = 1280, height = 720;
@@ -91,14 +91,14 @@ private:
     std::vector<int> selectedObjects() const;  // every object when none is selected
     std::vector<int> selectedMaterials() const;
     void setModel(ReflectionModel model);
-    void setShading(ShadingMode mode);
-    void resetView();
-    Camera camera(float viewAspect) const;
-    void moveLight(float dx, float dy);
     // --compare models: the materials the panel edits (the left's, scene_, or the right's).
     std::vector<SceneMaterial>& editedMaterials();
     void startRight();  // the right's materials, a copy of the left's in compareModel_
     void matchRight();  // the right's selected materials the left's in their model
+    void setShading(ShadingMode mode);
+    void resetView();
+    Camera camera(float viewAspect) const;
+    void moveLight(float dx, float dy);
     Rect viewRect(int side, int sides, int fbWidth, int fbHeight) const;
     int panelWidth(int fbWidth) const;
     std::vector<std::string> implementationNames() const;
@@ -122,15 +122,15 @@ private:
     RenderPath path_ = RenderPath::GL;
     Compare compare_ = Compare::None;
     ReflectionModel compareModel_ = ReflectionModel::CookTorrance;
-    std::string compareImpl_;
-    int selected_ = -1;  // object index; -1: all objects
-    Orbit orbit_, lightOrbit_;
-    bool cameraMoved_ = false;
     // --compare models: the right view's own materials (model and parameters), indexed as
     // scene_.materials; empty until the comparison is first shown. editRight_: the panel
     // and M edit them instead of the left's.
     std::vector<SceneMaterial> right_;
     bool editRight_ = false;
+    std::string compareImpl_;
+    int selected_ = -1;  // object index; -1: all objects
+    Orbit orbit_, lightOrbit_;
+    bool cameraMoved_ = false;
     float incidence_ = 30.0f;  // the plots' light angle, degrees
     bool showUi_ = true;
     std::string errors_[2];

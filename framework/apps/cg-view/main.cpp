@@ -36,13 +36,13 @@ int main(int argc, char** argv) {
                    "right), path (GL | software)")
         ->check(CLI::IsMember({"none", "models", "impl", "path"}));
     cli.add_option("--compare-model", o.compareModel, "the right view's reflection model (--compare models)");
-    cli.add_option("--compare-impl", o.compareImpl, "the right view's implementation (--compare impl)");
     cli.add_option("--right", o.rightParams,
                    "--compare models: the right view's own parameters, after --match, e.g. ks=1,m=0.2,eta=1.5 "
                    "(ka, kd, ks, eta, k: a number or r:g:b; shininess or n, roughness or m; alpha: x or x:y)");
     cli.add_flag("--match", o.match,
                  "--compare models: the right view's material the left's in the right's model (the same highlight "
                  "width and specular albedo: Blinn-Phong n <-> Beckmann m = sqrt(2/(n+2)); the panel's \"match left\")");
+    cli.add_option("--compare-impl", o.compareImpl, "the right view's implementation (--compare impl)");
     cli.add_option("--shader-dir", o.shaderDir,
                    "a folder searched first for the student shader files (e.g. a copy of assignments/shaders)");
     cli.add_option("--model", o.model, "every material's reflection model at the start (lambert, phong, ...)");

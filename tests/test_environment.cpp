@@ -39,13 +39,22 @@ struct Solution {
         settings.path = cg::RenderPath::Software;
         return cg::renderScene(scene, *module, settings).image;
     }
-    cg::Image gl(const cg::Scene& scene, bool specialize = true) const {
+    // firstDir: a folder of shader files read before the solution's (cg-render's --shader-dir).
+    cg::Image gl(const cg::Scene& scene, bool specialize = true, const std::string& firstDir = "") const {
         cg::RenderSettings settings;
-        settings.shaders = cg::gl::shaderSearch(config, config.module("solution"));
+        settings.shaders = cg::gl::shaderSearch(config, config.module("solution"), firstDir);
         settings.specialize = specialize;
         return cg::renderScene(scene, *module, settings).image;
     }
 };
+
+// Whether a headless GL context can be made here (else a warning says why).
+bool canUseGl() {
+    std::string why;
+    if (cg::test::headlessGl(&why)) return true;
+    WARN("GL skipped: " << why);
+    return false;
+}
 
 cg::Scene demoScene() { return cg::loadScene(cg::test::sourcePath("meshes/scenes/demo_metals_env.json")); }
 
@@ -84,16 +93,16 @@ TEST_CASE("without an environment a graded scene renders as its reference", "[en
     if (!solution.module) return;
     const cg::Scene scene = cg::loadScene(cg::test::sourcePath("meshes/scenes/a3_metals.json"));
     REQUIRE(scene.environment == nullptr);
-    // The software path is the same bit for bit on any machine: the blessed PNG exactly.
+    // The software path made the blessed PNG: the same 8-bit values (here exactly; at most
+    // one rounding step where another compiler's float contractions differ).
     const cg::Image software = cg::quantizeLikePng(solution.software(scene));
     const cg::Image reference =
         cg::readPng(cg::test::sourcePath("grader/references/A3.metals.software.png"), scene.width, scene.height);
-    CHECK(cg::compareImages(software, reference).maxAbs == 0.0);
-    std::string why;
-    if (!cg::test::headlessGl(&why)) {
-        WARN("GL skipped: " << why);
-        return;
-    }
+    const cg::ImageComparison same = cg::compareImages(software, reference);
+    INFO("software against its reference: max abs " << same.maxAbs << ", FLIP mean " << same.flipMean);
+    CHECK(same.maxAbs < 1.5 / 255.0);
+    CHECK(same.flipMean < 1e-4);
+    if (!canUseGl()) return;
     // GL within the drivers' rounding (the bound the slide scenes' agreement test uses).
     const cg::Image gl = cg::quantizeLikePng(solution.gl(scene));
     const cg::ImageComparison cmp =
@@ -132,11 +141,7 @@ TEST_CASE("under the environment a gold sphere is bright and gold, a glass ball 
 }
 
 TEST_CASE("the software and GL renders under the environment agree", "[environment][gl]") {
-    std::string why;
-    if (!cg::test::headlessGl(&why)) {
-        WARN("skipped: " << why);
-        return;
-    }
+    if (!canUseGl()) return;
     const Solution solution;
     if (!solution.module) return;
     cg::Scene scene = demoScene();
@@ -154,6 +159,30 @@ TEST_CASE("the software and GL renders under the environment agree", "[environme
             CHECK(cmp.rmse < 0.002);
         }
     }
+}
+
+// The framework's wrapper reads none of the student's varyings and finds the fragment
+// stage's output by its declaration: the solution's Phong stages with every name of their
+// own changed draw the same picture.
+TEST_CASE("the environment's term does not depend on the names in the student's shaders", "[environment][gl]") {
+    if (!canUseGl()) return;
+    const Solution solution;
+    if (!solution.module) return;
+    const std::string dir = cg::test::tempDir("environment_names");
+    for (const char* file : {"phong.vert", "phong.frag"}) {
+        std::string text = cg::test::readText(cg::test::sourcePath(std::string("solutions/shaders/") + file));
+        for (const auto& [from, to] : {std::pair<std::string, std::string>{"vWorldPosition", "positionOut"},
+                                       {"vWorldNormal", "normalOut"}, {"fragColour", "radiance"}}) {
+            for (size_t at = text.find(from); at != std::string::npos; at = text.find(from, at + to.size())) {
+                text.replace(at, from.size(), to);
+            }
+        }
+        REQUIRE(text.find("fragColour") == std::string::npos);
+        cg::test::writeText(dir + "/" + file, text);
+    }
+    const cg::Scene scene = demoScene();
+    const cg::ImageComparison cmp = cg::compareImages(solution.gl(scene, true, dir), solution.gl(scene));
+    CHECK(cmp.maxAbs == 0.0);
 }
 
 TEST_CASE("a bad environment key is an error naming the file and the key", "[environment]") {

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <glad/gl.h>
 #include <glm/gtc/type_ptr.hpp>
+#include <regex>
 
 namespace cg::gl {
 
@@ -249,23 +250,44 @@ bool addsEnvironment(const Frame& frame, const FrameObject& object) {
 }
 
 // The student's stage, renamed by the preprocessor, called from the framework's main,
-// which then adds the term where the stage lights: per pixel for Phong (at the varyings
-// the student's fragment stage reads), per vertex for Gouraud, at the face's centroid
-// with its normal for flat (the C++ twin is in raster/pipeline.cpp). The student's file
-// is unchanged and keeps its own file and line in messages.
-std::string environmentWrapper(const std::string& name, ShadingMode mode, bool vertexStage) {
-    std::string add;
-    if (mode == ShadingMode::Phong && !vertexStage) {
-        add = "    fragColour.rgb += cgEnvironmentTerm(vWorldPosition, vWorldNormal);\n";
-    } else if (mode == ShadingMode::Gouraud && vertexStage) {
-        add = "    vColour += cgEnvironmentTerm((uModel * vec4(aPosition, 1.0)).xyz, uNormalMatrix * aNormal);\n";
-    } else if (mode == ShadingMode::Flat && vertexStage) {
-        add = "    vColour += cgEnvironmentTerm((uModel * vec4(aCentroid, 1.0)).xyz, uNormalMatrix * aFaceNormal);\n";
+// which then adds the term where the mode lights. The framework's own varyings carry what
+// it needs, computed from the framework's attributes (names the framework binds), so that
+// only the fragment stage's output is the student's name (`output`, found in its text):
+// Phong: the world position and normal, the term per pixel; Gouraud: the term per vertex,
+// interpolated; flat: the term at the centroid with the face normal, not interpolated.
+// (The C++ twin is in raster/pipeline.cpp.) The student's files are unchanged and keep
+// their own file and line in messages.
+std::string environmentWrapper(const std::string& name, ShadingMode mode, bool vertexStage,
+                               const std::string& output) {
+    std::string declarations, add;
+    if (vertexStage) {
+        if (mode == ShadingMode::Phong) {
+            declarations = "out vec3 cgEnvPosition;\nout vec3 cgEnvNormal;\n";
+            add = "    cgEnvPosition = (uModel * vec4(aPosition, 1.0)).xyz;\n    cgEnvNormal = uNormalMatrix * aNormal;\n";
+        } else if (mode == ShadingMode::Gouraud) {
+            declarations = "out vec3 cgEnvColour;\n";
+            add = "    cgEnvColour = cgEnvironmentTerm((uModel * vec4(aPosition, 1.0)).xyz, uNormalMatrix * aNormal);\n";
+        } else {
+            declarations = "flat out vec3 cgEnvColour;\n";
+            add = "    cgEnvColour = cgEnvironmentTerm((uModel * vec4(aCentroid, 1.0)).xyz, uNormalMatrix * aFaceNormal);\n";
+        }
+    } else if (mode == ShadingMode::Phong) {
+        declarations = "in vec3 cgEnvPosition;\nin vec3 cgEnvNormal;\n";
+        add = "    " + output + ".rgb += cgEnvironmentTerm(cgEnvPosition, cgEnvNormal);\n";
     } else {
-        return "#include \"" + name + "\"\n";
+        declarations = mode == ShadingMode::Flat ? "flat in vec3 cgEnvColour;\n" : "in vec3 cgEnvColour;\n";
+        add = "    " + output + ".rgb += cgEnvColour;\n";
     }
-    return "#define main cgStudentMain\n#include \"" + name +
-           "\"\n#undef main\n#include \"cg/environment_light.glsl\"\nvoid main() {\n    cgStudentMain();\n" + add + "}\n";
+    return "#define main cgStudentMain\n#include \"" + name + "\"\n#undef main\n#include \"cg/environment_light.glsl\"\n" +
+           declarations + "void main() {\n    cgStudentMain();\n" + add + "}\n";
+}
+
+// The name of the fragment stage's `out vec4` (any name: framework/shaders/cg/README.md),
+// or empty where its text declares none.
+std::string fragmentOutput(const std::string& text) {
+    static const std::regex declaration(R"((?:^|[;\s)])out\s+(?:(?:highp|mediump|lowp)\s+)?vec4\s+([A-Za-z_]\w*)\s*;)");
+    std::smatch match;
+    return std::regex_search(text, match, declaration) ? match[1].str() : std::string();
 }
 
 }  // namespace
@@ -296,9 +318,18 @@ const SceneRenderer::Program& SceneRenderer::program(const Frame& frame, const F
     if (it != programs_.end()) return *it->second;
     // measured.glsl comes first, so that cg/brdf_dispatch.glsl (through the stage's own
     // includes) finds tabulatedBrdf defined; each file is included once.
+    std::string output;
+    if (environment) {
+        output = fragmentOutput(library_.assemble(fragment, prologue).text);
+        if (output.empty()) {
+            throw Error(frame.scenePath + ": the environment light adds its term to the fragment stage's output, but " +
+                        fragment + " declares no `out vec4`");
+        }
+    }
     const auto assemble = [&](const std::string& name) {
         if (environment) {
-            return library_.assembleText(environmentWrapper(name, object.shading, name == vertex), name, prologue);
+            return library_.assembleText(environmentWrapper(name, object.shading, name == vertex, output),
+                                         "the environment light's wrapper of " + name, prologue);
         }
         if (!tabulated) return library_.assemble(name, prologue);
         return library_.assembleText("#include \"measured.glsl\"\n#include \"" + name + "\"\n", name, prologue);

@@ -41,7 +41,9 @@ glm::vec3 phongFragment(const float* a, uint32_t, const void* user) {
 }
 
 // The same plus the environment's term at the interpolated position and normal that the
-// module's fragment stage was given (cg/phong.frag's wrapper on the GL path).
+// module's fragment stage was given. The GL path's wrapper (gl/renderer.cpp) carries the
+// framework's own transform of the vertex instead (a draw holds at most kMaxAttributes
+// floats here): the same values wherever phongVertex is right.
 glm::vec3 phongEnvironmentFragment(const float* a, uint32_t triangle, const void* user) {
     const DrawData& d = *static_cast<const DrawData*>(user);
     return phongFragment(a, triangle, user) +

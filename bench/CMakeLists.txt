@@ -51,6 +51,13 @@ add_executable(bench-sh-irradiance sh_irradiance.cpp)
 target_link_libraries(bench-sh-irradiance PRIVATE cg CLI11::CLI11)
 cg_warnings(bench-sh-irradiance)
 
+# The environment light (cg/environment_light.h): bake time, each level's look-up error,
+# its cost in a software frame of demo_metals_env.json.
+add_executable(bench-environment environment_light.cpp)
+target_link_libraries(bench-environment PRIVATE cg CLI11::CLI11)
+target_compile_definitions(bench-environment PRIVATE CG_BENCH_SCENE_DIR="${CMAKE_SOURCE_DIR}/meshes/scenes")
+cg_warnings(bench-environment)
+
 # Smoke tests: the benchmarks run and print (their figures are read by people, not
 # asserted; these machines are shared and noisy).
 if(BUILD_TESTING)
@@ -62,6 +69,7 @@ if(BUILD_TESTING)
   add_test(NAME "bench-fit-cells runs (quick)" COMMAND bench-fit-cells --quick)
   add_test(NAME "bench-table-lookup runs (quick)" COMMAND bench-table-lookup --quick)
   add_test(NAME "bench-sh-irradiance runs (quick)" COMMAND bench-sh-irradiance --quick)
+  add_test(NAME "bench-environment runs (quick)" COMMAND bench-environment --quick)
   add_test(NAME "bench-microfacet-vs-measured runs (quick)" COMMAND bench-microfacet-vs-measured --quick)
   add_test(NAME "bench-measure-noise runs (quick)" COMMAND bench-measure-noise --quick)
   # cg-view's frame time, idle and beside a compile (view_frame_time.sh): quick, it runs

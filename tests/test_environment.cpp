@@ -198,6 +198,13 @@ TEST_CASE("a bad environment key is an error naming the file and the key", "[env
     CHECK_THAT(parseError(R"("sky")"), Catch::Contains("scenes/bad.json: environment"));
 }
 
+TEST_CASE("scenes that ask for the same environment share one bake", "[environment]") {
+    const cg::Scene a = demoScene(), b = demoScene();
+    CHECK(a.environment == b.environment);
+    CHECK(cg::bakedSky(2.0f) != a.environment);
+    CHECK(cg::bakedSky(2.0f)->intensity() == 2.0f);
+}
+
 TEST_CASE("the environment's bake is deterministic and each level is filtered more", "[environment]") {
     const cg::EnvironmentLight a(1.0f), b(1.0f), twice(2.0f);
     REQUIRE(a.mirror().texels.size() == size_t(cg::EnvironmentLight::kMirrorWidth) * cg::EnvironmentLight::kMirrorHeight);

@@ -7,6 +7,8 @@
 #include <algorithm>
 #include <cmath>
 #include <glm/glm.hpp>
+#include <map>
+#include <mutex>
 
 namespace cg {
 
@@ -176,6 +178,20 @@ glm::vec3 EnvironmentLight::sample(glm::vec3 direction, float level) const {
     const glm::vec3 a = lower == 0 ? mirror_.sample(direction) : filtered_[lower - 1].sample(direction);
     const glm::vec3 b = filtered_[lower].sample(direction);
     return glm::mix(a, b, f);
+}
+
+std::shared_ptr<const EnvironmentLight> bakedSky(float intensity) {
+    static std::mutex mutex;
+    static std::map<float, std::weak_ptr<const EnvironmentLight>> baked;
+    const std::lock_guard<std::mutex> lock(mutex);
+    std::shared_ptr<const EnvironmentLight> light = baked[intensity].lock();
+    if (!light) {
+        // Forget the bakes nobody holds any more (a fuzzer reads scenes of many intensities).
+        for (auto it = baked.begin(); it != baked.end();) it = it->second.expired() ? baked.erase(it) : std::next(it);
+        light = std::make_shared<const EnvironmentLight>(intensity);
+        baked[intensity] = light;
+    }
+    return light;
 }
 
 float environmentLevel(float phongExponent) {

@@ -377,8 +377,7 @@ Scene readScene(const nlohmann::json& document, const std::string& path, const s
         node.allowKeys({"type", "intensity"});
         const json::Node type = node.get("type");
         if (type.string() != "sky") type.error("unknown environment type \"" + type.string() + "\"; expected sky");
-        scene.environment =
-            std::make_shared<const EnvironmentLight>(static_cast<float>(node.number("intensity", 1.0, 0.0, 1e3)));
+        scene.environment = bakedSky(static_cast<float>(node.number("intensity", 1.0, 0.0, 1e3)));
     }
 
     std::map<std::string, int> materialIndex;

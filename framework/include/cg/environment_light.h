@@ -15,6 +15,7 @@
 #include "cg/shading.h"
 
 #include <glm/vec3.hpp>
+#include <memory>
 #include <vector>
 
 namespace cg {
@@ -72,6 +73,11 @@ private:
     LatLongMap mirror_;
     LatLongMap filtered_[kFilteredLevels];
 };
+
+// The sky at `intensity`, baked once per process while anyone holds it: scenes that ask
+// for the same one share it (cg-view loads a scene again on every demo step and reload;
+// a bake takes a few hundred milliseconds).
+std::shared_ptr<const EnvironmentLight> bakedSky(float intensity);
 
 // The level whose lobe matches a Phong lobe cos^p about the reflected direction.
 float environmentLevel(float phongExponent);

@@ -77,7 +77,7 @@ int main(int argc, char** argv) {
         const cg::EnvironmentLight light(1.0f);
         bakeTimes.push_back(millisecondsSince(start));
     }
-    std::printf("## Bake (128 x 64 mirror level, five 64 x 32 filtered levels), %d run(s)\n\n", bakes);
+    std::printf("## Bake (the mirror level and p = 256 at 128 x 64, four wider lobes at 64 x 32), %d run(s)\n\n", bakes);
     std::printf("| median | fastest |\n|---|---|\n| %s ms | %s ms |\n\n", cg::bench::milliseconds(median(bakeTimes)).c_str(),
                 cg::bench::milliseconds(*std::min_element(bakeTimes.begin(), bakeTimes.end())).c_str());
 

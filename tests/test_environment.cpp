@@ -207,10 +207,9 @@ TEST_CASE("scenes that ask for the same environment share one bake", "[environme
 
 TEST_CASE("the environment's bake is deterministic and each level is filtered more", "[environment]") {
     const cg::EnvironmentLight a(1.0f), b(1.0f), twice(2.0f);
-    REQUIRE(a.mirror().texels.size() == size_t(cg::EnvironmentLight::kMirrorWidth) * cg::EnvironmentLight::kMirrorHeight);
-    CHECK(a.mirror().texels == b.mirror().texels);
-    for (int level = 0; level < cg::EnvironmentLight::kFilteredLevels; ++level) {
-        CHECK(a.filtered(level).texels == b.filtered(level).texels);
+    REQUIRE(a.mirror().texels.size() == size_t(cg::EnvironmentLight::kSharpWidth) * cg::EnvironmentLight::kSharpHeight);
+    for (int level = 0; level < cg::EnvironmentLight::kLevels; ++level) {
+        CHECK(a.level(level).texels == b.level(level).texels);
     }
     // The intensity scales the radiance.
     const glm::vec3 up(0.0f, 1.0f, 0.0f);
@@ -224,16 +223,14 @@ TEST_CASE("the environment's bake is deterministic and each level is filtered mo
     };
     float previous = brightest(a.mirror().texels);
     CHECK(previous > 10.0f);  // the sun disc
-    for (int level = 0; level < cg::EnvironmentLight::kFilteredLevels; ++level) {
-        INFO("level " << level + 1);
-        const float top = brightest(a.filtered(level).texels);
+    for (int level = 1; level < cg::EnvironmentLight::kLevels; ++level) {
+        INFO("level " << level);
+        const float top = brightest(a.level(level).texels);
         CHECK(top < previous);
         previous = top;
     }
     float darkest = 1e9f;
-    for (const glm::vec3& t : a.filtered(cg::EnvironmentLight::kFilteredLevels - 1).texels) {
-        darkest = std::min(darkest, t.r + t.g + t.b);
-    }
+    for (const glm::vec3& t : a.level(cg::EnvironmentLight::kLevels - 1).texels) darkest = std::min(darkest, t.r + t.g + t.b);
     CHECK(previous < 4.0f * darkest);
     // The sky above is bluer than the ground below.
     const glm::vec3 sky = a.sample(up, 2.0f), ground = a.sample(-up, 2.0f);

@@ -91,81 +91,83 @@ EnvironmentLight::EnvironmentLight(float intensity) : intensity_(intensity) {
     // The mirror level: each texel the mean of 4 x 4 samples of the sky over it, so that
     // the sun disc (about one texel) keeps its energy wherever it falls. A pole's row is
     // one point: every texel of it the mean of its row.
-    mirror_.width = kMirrorWidth;
-    mirror_.height = kMirrorHeight;
-    mirror_.texels.assign(size_t(kMirrorWidth) * kMirrorHeight, glm::vec3(0.0f));
+    constexpr int W = kSharpWidth, H = kSharpHeight;
+    LatLongMap& mirror = levels_[0];
+    mirror.width = W;
+    mirror.height = H;
+    mirror.texels.assign(size_t(W) * H, glm::vec3(0.0f));
     constexpr int kSub = 4;
-    parallelFor(size_t(kMirrorHeight), [&](size_t j) {
-        for (int i = 0; i < kMirrorWidth; ++i) {
+    parallelFor(size_t(H), [&](size_t j) {
+        for (int i = 0; i < W; ++i) {
             glm::vec3 sum(0.0f);
             for (int a = 0; a < kSub; ++a) {
                 for (int b = 0; b < kSub; ++b) {
-                    const float u = (float(i) + (float(b) + 0.5f) / kSub) / kMirrorWidth;
-                    const float v = std::clamp((float(j) + (float(a) + 0.5f) / kSub - 0.5f) / (kMirrorHeight - 1), 0.0f, 1.0f);
+                    const float u = (float(i) + (float(b) + 0.5f) / kSub) / W;
+                    const float v = std::clamp((float(j) + (float(a) + 0.5f) / kSub - 0.5f) / (H - 1), 0.0f, 1.0f);
                     sum += skyRadiance(directionAt(u, v));
                 }
             }
-            mirror_.texels[j * kMirrorWidth + size_t(i)] = intensity * sum / float(kSub * kSub);
+            mirror.texels[j * W + size_t(i)] = intensity * sum / float(kSub * kSub);
         }
     });
-    for (const int pole : {0, kMirrorHeight - 1}) {
-        glm::vec3* row = &mirror_.texels[size_t(pole) * kMirrorWidth];
+    for (const int pole : {0, H - 1}) {
+        glm::vec3* row = &mirror.texels[size_t(pole) * W];
         glm::vec3 mean(0.0f);
-        for (int i = 0; i < kMirrorWidth; ++i) mean += row[i];
-        mean /= float(kMirrorWidth);
-        std::fill(row, row + kMirrorWidth, mean);
+        for (int i = 0; i < W; ++i) mean += row[i];
+        mean /= float(W);
+        std::fill(row, row + W, mean);
     }
 
     // The filtered levels: the normalised convolution of the mirror map with a cosine-power
     // lobe max(0, d.s)^p about the look-up direction d, each source texel weighted by its
     // solid angle (its band of latitude, half a row either side, over its share of the
-    // azimuth). A cosine power (a Phong lobe about the reflected direction)
-    // because it is what Phong's and Blinn-Phong's exponents are, and Beckmann's roughness
-    // maps onto it (environmentResponse); p = 1 is the clamped cosine about the normal,
-    // the diffuse irradiance / pi, so the most filtered level is the diffuse term. Exponents
-    // a factor 4 apart: the lobe's width (about 1/sqrt(p)) halves from one level to the
-    // next, and linear blending between neighbours stays close to the lobe in between.
-    // Source rows farther in theta than where the lobe's weight falls under 1e-6 cannot
-    // contribute more than that and are skipped.
-    std::vector<glm::vec3> sourceDirection(mirror_.texels.size());
-    std::vector<float> sourceWeight(mirror_.texels.size());
-    const float rowStep = kPiF / float(kMirrorHeight - 1);
-    for (int j = 0; j < kMirrorHeight; ++j) {
+    // azimuth). A cosine power (a Phong lobe about the reflected direction) because it is
+    // what Phong's and Blinn-Phong's exponents are, and Beckmann's roughness maps onto it
+    // (environmentResponse); p = 1 is the clamped cosine about the normal, the diffuse
+    // irradiance / pi, so the most filtered level is the diffuse term. Exponents a factor 4
+    // apart: the lobe's width (about 1/sqrt(p)) halves from one level to the next, and
+    // linear blending between neighbours stays close to the lobe in between
+    // (bench-environment prints each level's error). Source rows farther in theta than
+    // where the lobe's weight falls under 1e-6 cannot contribute more than that and are
+    // skipped.
+    std::vector<glm::vec3> sourceDirection(mirror.texels.size());
+    std::vector<float> sourceWeight(mirror.texels.size());
+    const float rowStep = kPiF / float(H - 1);
+    for (int j = 0; j < H; ++j) {
         const float theta = float(j) * rowStep;
         const float band = std::cos(std::max(theta - 0.5f * rowStep, 0.0f)) - std::cos(std::min(theta + 0.5f * rowStep, kPiF));
-        for (int i = 0; i < kMirrorWidth; ++i) {
-            sourceDirection[size_t(j) * kMirrorWidth + size_t(i)] =
-                directionAt((float(i) + 0.5f) / kMirrorWidth, float(j) / float(kMirrorHeight - 1));
-            sourceWeight[size_t(j) * kMirrorWidth + size_t(i)] = band;
+        for (int i = 0; i < W; ++i) {
+            sourceDirection[size_t(j) * W + size_t(i)] = directionAt((float(i) + 0.5f) / W, float(j) / float(H - 1));
+            sourceWeight[size_t(j) * W + size_t(i)] = band;
         }
     }
-    for (int level = 0; level < kFilteredLevels; ++level) {
-        const float p = kLevelExponents[level + 1];
+    for (int level = 1; level < kLevels; ++level) {
+        const float p = kLevelExponents[level];
         const int squarings = int(std::lround(std::log2(p)));
         const float reach = std::acos(std::pow(1e-6f, 1.0f / p));  // radians
-        LatLongMap& out = filtered_[level];
-        out.width = kFilteredWidth;
-        out.height = kFilteredHeight;
-        out.texels.assign(size_t(kFilteredWidth) * kFilteredHeight, glm::vec3(0.0f));
-        parallelFor(size_t(kFilteredHeight), [&](size_t j) {
-            const float v = float(j) / float(kFilteredHeight - 1);
+        LatLongMap& out = levels_[level];
+        out.width = level < kSharpLevels ? kSharpWidth : kBlurredWidth;
+        out.height = level < kSharpLevels ? kSharpHeight : kBlurredHeight;
+        out.texels.assign(size_t(out.width) * size_t(out.height), glm::vec3(0.0f));
+        parallelFor(size_t(out.height), [&](size_t j) {
+            const float v = float(j) / float(out.height - 1);
             const float theta = v * kPiF;
             const int rowFirst = std::max(0, int(std::floor((theta - reach) / rowStep)));
-            const int rowLast = std::min(kMirrorHeight - 1, int(std::ceil((theta + reach) / rowStep)));
-            for (int i = 0; i < kFilteredWidth; ++i) {
-                const glm::vec3 d = directionAt((float(i) + 0.5f) / kFilteredWidth, v);
+            const int rowLast = std::min(H - 1, int(std::ceil((theta + reach) / rowStep)));
+            for (int i = 0; i < out.width; ++i) {
+                const glm::vec3 d = directionAt((float(i) + 0.5f) / float(out.width), v);
                 glm::dvec3 sum(0.0);
                 double total = 0.0;
                 for (int row = rowFirst; row <= rowLast; ++row) {
-                    const size_t first = size_t(row) * kMirrorWidth;
-                    for (size_t s = first; s < first + kMirrorWidth; ++s) {
+                    const size_t first = size_t(row) * W;
+                    for (size_t s = first; s < first + W; ++s) {
                         const float w = sourceWeight[s] * lobeWeight(glm::dot(d, sourceDirection[s]), squarings);
                         if (w <= 0.0f) continue;
-                        sum += glm::dvec3(mirror_.texels[s]) * double(w);
+                        sum += glm::dvec3(mirror.texels[s]) * double(w);
                         total += double(w);
                     }
                 }
-                out.texels[j * kFilteredWidth + size_t(i)] = total > 0.0 ? glm::vec3(sum / total) : glm::vec3(0.0f);
+                out.texels[j * size_t(out.width) + size_t(i)] = total > 0.0 ? glm::vec3(sum / total) : glm::vec3(0.0f);
             }
         });
     }
@@ -175,9 +177,7 @@ glm::vec3 EnvironmentLight::sample(glm::vec3 direction, float level) const {
     const float l = std::clamp(level, 0.0f, float(kLevels - 1));
     const int lower = std::min(int(l), kLevels - 2);
     const float f = l - float(lower);
-    const glm::vec3 a = lower == 0 ? mirror_.sample(direction) : filtered_[lower - 1].sample(direction);
-    const glm::vec3 b = filtered_[lower].sample(direction);
-    return glm::mix(a, b, f);
+    return glm::mix(levels_[lower].sample(direction), levels_[lower + 1].sample(direction), f);
 }
 
 std::shared_ptr<const EnvironmentLight> bakedSky(float intensity) {

@@ -45,13 +45,15 @@ void environmentUv(glm::vec3 direction, float& u, float& v);
 
 class EnvironmentLight {
 public:
-    // Level 0 is the mirror map; levels 1 to kFilteredLevels are filtered with a cosine-power
-    // lobe max(0, cos)^p about the look-up direction, p = kLevelExponents[level]; the last
-    // (p = 1) is the cosine-weighted hemisphere, i.e. irradiance / pi.
-    static constexpr int kMirrorWidth = 128, kMirrorHeight = 64;
-    static constexpr int kFilteredWidth = 64, kFilteredHeight = 32;
-    static constexpr int kFilteredLevels = 5;
-    static constexpr int kLevels = 1 + kFilteredLevels;
+    // Level 0 is the mirror map; levels 1 to 5 are filtered with a cosine-power lobe
+    // max(0, cos)^p about the look-up direction, p = kLevelExponents[level]; the last
+    // (p = 1) is the cosine-weighted hemisphere, i.e. irradiance / pi. The mirror level and
+    // the sharpest filtered one (a lobe of about 1/sqrt(256) rad, 3.6 degrees) are 128 x 64
+    // (2.8-degree texels); the wider lobes need no more than 64 x 32.
+    static constexpr int kLevels = 6;
+    static constexpr int kSharpLevels = 2;
+    static constexpr int kSharpWidth = 128, kSharpHeight = 64;
+    static constexpr int kBlurredWidth = 64, kBlurredHeight = 32;
     static constexpr float kLevelExponents[kLevels] = {1024.0f, 256.0f, 64.0f, 16.0f, 4.0f, 1.0f};
 
     // Bakes the procedural sky scaled by `intensity` (deterministic: the same arrays on any
@@ -59,8 +61,8 @@ public:
     explicit EnvironmentLight(float intensity);
 
     float intensity() const { return intensity_; }
-    const LatLongMap& mirror() const { return mirror_; }
-    const LatLongMap& filtered(int i) const { return filtered_[i]; }  // level i + 1
+    const LatLongMap& level(int i) const { return levels_[i]; }
+    const LatLongMap& mirror() const { return levels_[0]; }
 
     // The radiance seen through a lobe of level `level` (0 to kLevels - 1, fractional:
     // linear between the two levels around it) about `direction`.
@@ -70,8 +72,7 @@ public:
 
 private:
     float intensity_;
-    LatLongMap mirror_;
-    LatLongMap filtered_[kFilteredLevels];
+    LatLongMap levels_[kLevels];
 };
 
 // The sky at `intensity`, baked once per process while anyone holds it: scenes that ask

@@ -1,15 +1,15 @@
 // The environment light (cg/environment_light.h): the framework's term, added to what the
 // student's stage wrote, only in a scene with "environment" (CG_ENVIRONMENT). The GLSL
 // twin of cg::environmentTerm (framework/src/environment_light.cpp; keep the two in step);
-// the maps are the C++ bake, uploaded: uEnvMirror is the mirror level, uEnvFiltered's
-// layers the filtered levels 1 to 5. Sampled with texelFetch and cg::LatLongMap::sample's
+// the maps are the C++ bake, uploaded: uEnvSharp's layers are levels 0 (the mirror) and 1,
+// uEnvBlurred's levels 2 to 5. Sampled with texelFetch and cg::LatLongMap::sample's
 // own bilinear arithmetic (columns are cells of the azimuth, repeating; rows nodes of
 // theta, the poles included) rather than GL_LINEAR, which has no such rows and whose
 // weights a driver may round. Vertex stages call it too.
 #include "cg/common.glsl"
 
-uniform sampler2D uEnvMirror;
-uniform sampler2DArray uEnvFiltered;
+uniform sampler2DArray uEnvSharp;    // levels 0 and 1 (cg::EnvironmentLight::kSharpLevels)
+uniform sampler2DArray uEnvBlurred;  // levels 2 to 5
 uniform int uEnvKind;     // cg::EnvironmentKind: 1 diffuse, 2 lobe, 3 Fresnel, 4 glass
 uniform float uEnvLevel;  // the glossy lobe's level, 0 (mirror) to 5
 
@@ -18,12 +18,12 @@ vec2 cgEnvDirectionToUv(vec3 d) {
 }
 
 vec3 cgEnvTexel(int level, int i, int j) {
-    if (level == 0) return texelFetch(uEnvMirror, ivec2(i, j), 0).rgb;
-    return texelFetch(uEnvFiltered, ivec3(i, j, level - 1), 0).rgb;
+    if (level < 2) return texelFetch(uEnvSharp, ivec3(i, j, level), 0).rgb;
+    return texelFetch(uEnvBlurred, ivec3(i, j, level - 2), 0).rgb;
 }
 
 vec3 cgEnvLevel(int level, vec2 uv) {
-    ivec2 size = level == 0 ? textureSize(uEnvMirror, 0) : textureSize(uEnvFiltered, 0).xy;
+    ivec2 size = level < 2 ? textureSize(uEnvSharp, 0).xy : textureSize(uEnvBlurred, 0).xy;
     float x = uv.x * float(size.x) - 0.5, y = uv.y * float(size.y - 1);
     float fx0 = floor(x);
     float fx = x - fx0;

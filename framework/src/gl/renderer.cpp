@@ -84,11 +84,11 @@ struct SceneRenderer::GpuTable {
 };
 
 struct SceneRenderer::GpuEnvironment {
-    GLuint mirror = 0, filtered = 0;
+    GLuint sharp = 0, blurred = 0;
     std::shared_ptr<const EnvironmentLight> keepAlive;
     ~GpuEnvironment() {
-        glDeleteTextures(1, &mirror);
-        glDeleteTextures(1, &filtered);
+        glDeleteTextures(1, &sharp);
+        glDeleteTextures(1, &blurred);
     }
 };
 
@@ -159,37 +159,33 @@ const SceneRenderer::GpuTable& SceneRenderer::table(const FrameObject& object) {
     return *(tables_[source] = std::move(gpu));
 }
 
-// The baked maps as GL_RGB32F textures: the mirror level a 2D texture, the filtered levels
-// one 2D array (they share a size); no mipmaps. cg/environment_light.glsl reads texels with
-// texelFetch and filters them itself (it says why), so the filter state is only nearest.
-// Uploaded once per environment.
+// The baked maps as GL_RGB32F textures: two 2D arrays, the sharp levels (0 and 1) and the
+// blurred ones (2 to 5), each of one size; no mipmaps. cg/environment_light.glsl reads
+// texels with texelFetch and filters them itself (it says why), so the filter state is
+// only nearest. Uploaded once per environment.
 const SceneRenderer::GpuEnvironment& SceneRenderer::environment(const std::shared_ptr<const EnvironmentLight>& source) {
     auto it = environments_.find(source.get());
     if (it != environments_.end()) return *it->second;
     auto gpu = std::make_unique<GpuEnvironment>();
     gpu->keepAlive = source;
-    const auto parameters = [](GLenum target) {
-        glTexParameteri(target, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
-        glTexParameteri(target, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
-        glTexParameteri(target, GL_TEXTURE_MAX_LEVEL, 0);
+    const auto upload = [&](GLuint& texture, int unit, int first, int count) {
+        const LatLongMap& size = source->level(first);
+        glActiveTexture(GL_TEXTURE0 + unit);
+        glGenTextures(1, &texture);
+        glBindTexture(GL_TEXTURE_2D_ARRAY, texture);
+        glPixelStorei(GL_UNPACK_ALIGNMENT, 4);
+        glTexImage3D(GL_TEXTURE_2D_ARRAY, 0, GL_RGB32F, size.width, size.height, count, 0, GL_RGB, GL_FLOAT, nullptr);
+        for (int layer = 0; layer < count; ++layer) {
+            glTexSubImage3D(GL_TEXTURE_2D_ARRAY, 0, 0, 0, layer, size.width, size.height, 1, GL_RGB, GL_FLOAT,
+                            source->level(first + layer).texels.data());
+        }
+        glTexParameteri(GL_TEXTURE_2D_ARRAY, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+        glTexParameteri(GL_TEXTURE_2D_ARRAY, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+        glTexParameteri(GL_TEXTURE_2D_ARRAY, GL_TEXTURE_MAX_LEVEL, 0);
     };
-    glPixelStorei(GL_UNPACK_ALIGNMENT, 4);
-    glActiveTexture(GL_TEXTURE0 + kEnvironmentMirrorUnit);
-    glGenTextures(1, &gpu->mirror);
-    glBindTexture(GL_TEXTURE_2D, gpu->mirror);
-    const LatLongMap& mirror = source->mirror();
-    glTexImage2D(GL_TEXTURE_2D, 0, GL_RGB32F, mirror.width, mirror.height, 0, GL_RGB, GL_FLOAT, mirror.texels.data());
-    parameters(GL_TEXTURE_2D);
-    glActiveTexture(GL_TEXTURE0 + kEnvironmentFilteredUnit);
-    glGenTextures(1, &gpu->filtered);
-    glBindTexture(GL_TEXTURE_2D_ARRAY, gpu->filtered);
-    const int w = EnvironmentLight::kFilteredWidth, h = EnvironmentLight::kFilteredHeight;
-    glTexImage3D(GL_TEXTURE_2D_ARRAY, 0, GL_RGB32F, w, h, EnvironmentLight::kFilteredLevels, 0, GL_RGB, GL_FLOAT, nullptr);
-    for (int level = 0; level < EnvironmentLight::kFilteredLevels; ++level) {
-        glTexSubImage3D(GL_TEXTURE_2D_ARRAY, 0, 0, 0, level, w, h, 1, GL_RGB, GL_FLOAT,
-                        source->filtered(level).texels.data());
-    }
-    parameters(GL_TEXTURE_2D_ARRAY);
+    upload(gpu->sharp, kEnvironmentSharpUnit, 0, EnvironmentLight::kSharpLevels);
+    upload(gpu->blurred, kEnvironmentBlurredUnit, EnvironmentLight::kSharpLevels,
+           EnvironmentLight::kLevels - EnvironmentLight::kSharpLevels);
     glActiveTexture(GL_TEXTURE0);
     return *(environments_[source.get()] = std::move(gpu));
 }
@@ -453,13 +449,13 @@ void SceneRenderer::draw(const Frame& frame) {
         if (addsEnvironment(frame, object)) {
             const GpuEnvironment& env = environment(frame.environment);
             const EnvironmentResponse response = environmentResponse(object.reflectionModel, m);
-            glActiveTexture(GL_TEXTURE0 + kEnvironmentMirrorUnit);
-            glBindTexture(GL_TEXTURE_2D, env.mirror);
-            glActiveTexture(GL_TEXTURE0 + kEnvironmentFilteredUnit);
-            glBindTexture(GL_TEXTURE_2D_ARRAY, env.filtered);
+            glActiveTexture(GL_TEXTURE0 + kEnvironmentSharpUnit);
+            glBindTexture(GL_TEXTURE_2D_ARRAY, env.sharp);
+            glActiveTexture(GL_TEXTURE0 + kEnvironmentBlurredUnit);
+            glBindTexture(GL_TEXTURE_2D_ARRAY, env.blurred);
             glActiveTexture(GL_TEXTURE0);
-            glUniform1i(p.uniform("uEnvMirror"), kEnvironmentMirrorUnit);
-            glUniform1i(p.uniform("uEnvFiltered"), kEnvironmentFilteredUnit);
+            glUniform1i(p.uniform("uEnvSharp"), kEnvironmentSharpUnit);
+            glUniform1i(p.uniform("uEnvBlurred"), kEnvironmentBlurredUnit);
             glUniform1i(p.uniform("uEnvKind"), static_cast<int>(response.kind));
             glUniform1f(p.uniform("uEnvLevel"), response.level);
         }

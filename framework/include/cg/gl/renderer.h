@@ -54,10 +54,10 @@ unsigned uploadBrdfTable(const BrdfTable& table, int unit = kBrdfTableUnit);
 // and uBrdfPhiCount; the program must be in use.
 void bindBrdfTable(unsigned program, unsigned texture, const BrdfTable& table, int unit = kBrdfTableUnit);
 
-// The environment light's maps (cg/environment_light.h): the mirror level and the array of
-// filtered levels, on units of their own.
-inline constexpr int kEnvironmentMirrorUnit = 2;
-inline constexpr int kEnvironmentFilteredUnit = 3;
+// The environment light's maps (cg/environment_light.h): the arrays of its sharp and of
+// its blurred levels, on units of their own.
+inline constexpr int kEnvironmentSharpUnit = 2;
+inline constexpr int kEnvironmentBlurredUnit = 3;
 
 class SceneRenderer {
 public:

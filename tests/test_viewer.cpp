@@ -558,3 +558,76 @@ TEST_CASE("compare models: --match and --right refused where they mean nothing, 
     CHECK(r.exitCode == 1);
     CHECK(contains(r.output, "need --compare models"));
 }
+
+// The panel under XTest (Python's ctypes, as the --demo paging test): "edit: right", then
+// "match left", then M, each awaited by the line cg-view prints for it (no fixed waits: a
+// loaded machine only makes it slower), with a screenshot (P) after each step.
+TEST_CASE("compare models: the panel edits the side picked, and the other side stays as it was", "[viewer]") {
+    if (!haveXvfb() || cg::test::run("python3 -c \"import ctypes; ctypes.CDLL('libXtst.so.6')\"").exitCode != 0) {
+        WARN("skipped: needs python3 and libXtst to click in cg-view");
+        return;
+    }
+    const std::string dir = cg::test::tempDir("viewer_compare_edit");
+    // The panel's rows at 1280x720 (panel.cpp): "edit:  o left  o right  [match left]".
+    cg::test::writeText(dir + "/clicks.py", R"(import ctypes, time
+x11 = ctypes.CDLL("libX11.so.6"); xt = ctypes.CDLL("libXtst.so.6")
+x11.XOpenDisplay.restype = ctypes.c_void_p
+x11.XKeysymToKeycode.argtypes = [ctypes.c_void_p, ctypes.c_ulong]
+x11.XFlush.argtypes = [ctypes.c_void_p]
+xt.XTestFakeKeyEvent.argtypes = [ctypes.c_void_p, ctypes.c_uint, ctypes.c_int, ctypes.c_ulong]
+xt.XTestFakeButtonEvent.argtypes = [ctypes.c_void_p, ctypes.c_uint, ctypes.c_int, ctypes.c_ulong]
+xt.XTestFakeMotionEvent.argtypes = [ctypes.c_void_p, ctypes.c_int, ctypes.c_int, ctypes.c_int, ctypes.c_ulong]
+d = x11.XOpenDisplay(None)
+def wait(text):
+    end = time.time() + 120
+    while time.time() < end and open("out.txt").read().count(text) == 0: time.sleep(0.05)
+def click(x, y, then):
+    xt.XTestFakeMotionEvent(d, -1, x, y, 0); x11.XFlush(d); time.sleep(0.2)
+    xt.XTestFakeButtonEvent(d, 1, 1, 0); x11.XFlush(d); time.sleep(0.2)
+    xt.XTestFakeButtonEvent(d, 1, 0, 0); x11.XFlush(d); wait(then)
+def key(sym, then=None):
+    xt.XTestFakeMotionEvent(d, -1, 300, 400, 0); x11.XFlush(d); time.sleep(0.2)
+    code = x11.XKeysymToKeycode(d, sym)
+    xt.XTestFakeKeyEvent(d, code, 1, 0); x11.XFlush(d); time.sleep(0.2)
+    xt.XTestFakeKeyEvent(d, code, 0, 0); x11.XFlush(d)
+    if then: wait(then)
+wait("first frame drawn")
+key(ord("p"), "wrote cg-view-1.png")
+click(1010, 139, "edit right;")
+click(1105, 139, "right matched to the left")
+key(ord("p"), "wrote cg-view-2.png")
+key(ord("m"), "model ward;")
+key(ord("p"), "wrote cg-view-3.png")
+key(0xff1b)  # Escape: the window closes
+)");
+    cg::test::writeText(dir + "/run.sh", "cd " + quoted(dir) + "\n" + quoted(program("cg-view")) + " " +
+                                             quoted(sourcePath("meshes/scenes/a3_bunny.json")) + " --impl " +
+                                             implementation() +
+                                             " --compare models --compare-model cook-torrance > out.txt 2>&1 &\n"
+                                             "viewer=$!\npython3 clicks.py\nsleep 1\n"
+                                             "kill $viewer 2>/dev/null && echo 'cg-view still running'\nwait $viewer\n");
+    const cg::test::CommandResult r =
+        run("timeout 300 xvfb-run -a -s \"-screen 0 1280x720x24\" bash " + quoted(dir + "/run.sh"));
+    const std::string out = cg::test::readText(dir + "/out.txt");
+    INFO(r.output << out);
+    CHECK(r.output.find("still running") == std::string::npos);
+    // The panel edits the left, then the right; M turned the right's model, not the left's.
+    CHECK(contains(out, "cg-view: panel: edit left; object all objects (phong shading, blinn-phong-normalized)"));
+    CHECK(contains(out, "cg-view: panel: edit right; object all objects (phong shading, cook-torrance)"));
+    CHECK(contains(out, "cg-view: right matched to the left: cook-torrance ks 1  m 0.18  eta 2.62  k 0"));
+    CHECK(contains(out, "cg-view: panel: edit right; object all objects (phong shading, ward); model ward"));
+    REQUIRE(std::filesystem::exists(dir + "/cg-view-3.png"));
+    const cg::Image copied = cg::readPng(dir + "/cg-view-1.png"), matched = cg::readPng(dir + "/cg-view-2.png"),
+                    ward = cg::readPng(dir + "/cg-view-3.png");
+    // The views are 445 pixels wide each (the panel: 390); below the labels (40 rows).
+    const auto view = [](const cg::Image& shot, int side) {
+        cg::Image part(445, 680);
+        for (int y = 0; y < 680; ++y) {
+            for (int x = 0; x < 445; ++x) part.at(x, y) = shot.at(side * 445 + x, 40 + y);
+        }
+        return part;
+    };
+    CHECK(cg::compareImages(view(copied, 0), view(ward, 0)).maxAbs == 0.0);   // the left, never edited
+    CHECK(cg::compareImages(view(copied, 1), view(matched, 1)).maxAbs > 0.1);  // the match's highlight
+    CHECK(cg::compareImages(view(matched, 1), view(ward, 1)).maxAbs > 0.1);    // Ward's
+}

@@ -242,6 +242,15 @@ void App::matchRight() {
         SceneMaterial& right = right_[static_cast<size_t>(i)];
         right.params = matchMaterial(left.model, left.params, right.model);
     }
+    // For scripts and tests: what the right side became.
+    const std::vector<int> selected = selectedMaterials();
+    if (!selected.empty()) {
+        const SceneMaterial &left = scene_.materials[static_cast<size_t>(selected.front())],
+                            &right = right_[static_cast<size_t>(selected.front())];
+        std::printf("cg-view: right matched to the left: %s %s\n", toString(right.model),
+                    differingParams(right.model, right.params, left.model, left.params).c_str());
+        std::fflush(stdout);
+    }
 }
 
 void App::setShading(ShadingMode mode) {

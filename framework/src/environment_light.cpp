@@ -77,6 +77,10 @@ void environmentUv(glm::vec3 d, float& u, float& v) {
 glm::vec3 LatLongMap::sample(glm::vec3 direction) const {
     float u, v;
     environmentUv(direction, u, v);
+    return sampleUv(u, v);
+}
+
+glm::vec3 LatLongMap::sampleUv(float u, float v) const {
     const float x = u * float(width) - 0.5f, y = v * float(height - 1);
     const float fx0 = std::floor(x);
     const float fx = x - fx0;
@@ -177,7 +181,9 @@ glm::vec3 EnvironmentLight::sample(glm::vec3 direction, float level) const {
     const float l = std::clamp(level, 0.0f, float(kLevels - 1));
     const int lower = std::min(int(l), kLevels - 2);
     const float f = l - float(lower);
-    return glm::mix(levels_[lower].sample(direction), levels_[lower + 1].sample(direction), f);
+    float u, v;
+    environmentUv(direction, u, v);
+    return glm::mix(levels_[lower].sampleUv(u, v), levels_[lower + 1].sampleUv(u, v), f);
 }
 
 std::shared_ptr<const EnvironmentLight> bakedSky(float intensity) {

@@ -37,6 +37,9 @@ struct LatLongMap {
     // theta between rows j / (H - 1). cg/environment_light.glsl does the same arithmetic
     // on texelFetch.
     glm::vec3 sample(glm::vec3 direction) const;
+    // The same at lat-long coordinates (environmentUv): a look-up that blends two levels
+    // works them out once.
+    glm::vec3 sampleUv(float u, float v) const;
 };
 
 // The lat-long coordinates in [0, 1]^2 of a unit direction (the GLSL twin is

@@ -582,13 +582,13 @@ def wait(text):
     end = time.time() + 120
     while time.time() < end and open("out.txt").read().count(text) == 0: time.sleep(0.05)
 def click(x, y, then):
-    xt.XTestFakeMotionEvent(d, -1, x, y, 0); x11.XFlush(d); time.sleep(0.2)
-    xt.XTestFakeButtonEvent(d, 1, 1, 0); x11.XFlush(d); time.sleep(0.2)
+    xt.XTestFakeMotionEvent(d, -1, x, y, 0); x11.XFlush(d); time.sleep(0.1)
+    xt.XTestFakeButtonEvent(d, 1, 1, 0); x11.XFlush(d); time.sleep(0.1)
     xt.XTestFakeButtonEvent(d, 1, 0, 0); x11.XFlush(d); wait(then)
 def key(sym, then=None):
-    xt.XTestFakeMotionEvent(d, -1, 300, 400, 0); x11.XFlush(d); time.sleep(0.2)
+    xt.XTestFakeMotionEvent(d, -1, 300, 400, 0); x11.XFlush(d); time.sleep(0.1)
     code = x11.XKeysymToKeycode(d, sym)
-    xt.XTestFakeKeyEvent(d, code, 1, 0); x11.XFlush(d); time.sleep(0.2)
+    xt.XTestFakeKeyEvent(d, code, 1, 0); x11.XFlush(d); time.sleep(0.1)
     xt.XTestFakeKeyEvent(d, code, 0, 0); x11.XFlush(d)
     if then: wait(then)
 wait("first frame drawn")

@@ -88,12 +88,16 @@ measure() {
 import re, sys
 text = open(sys.argv[1]).read()
 m = re.search(r"frame time: mean ([\d.]+) ms, p95 ([\d.]+) ms", text)
-s = re.search(r"frame stages \(ms, mean/p95\): (.*)", text)
+s = re.search(r"frame stages \(ms, mean/p95\): ([^;]*)(?:; cpu \(ms, mean\): ([^;]*))?", text)
 if not m:
     sys.stderr.write(f"view_frame_time: {sys.argv[2]}: no frame time in cg-view's output:\n{text[-2000:]}\n")
     print("- - -")
 else:
-    stages = ";".join(f"{k}={v}" for k, v in re.findall(r"(\w+) ([\d.]+(?:/[\d.]+)?)", s.group(1))) if s else "-"
+    if s:
+        cpu = dict(re.findall(r"(\w+) ([\d.]+)", s.group(2) or ""))
+        stages = ";".join(f"{k}={v} ({cpu.get(k, '-')})" for k, v in re.findall(r"(\w+) ([\d.]+(?:/[\d.]+)?)", s.group(1)))
+    else:
+        stages = "-"
     print(m.group(1), m.group(2), stages)
 PY
 }
@@ -150,7 +154,8 @@ PY
   done
 done
 echo
-echo "Where the frame goes (ms, mean/p95 per stage; GL stages end with glFinish): first run of each"
+echo "Where the frame goes, first run of each: wall ms, mean/p95, and in parentheses the CPU ms of the"
+echo "whole process (llvmpipe's threads too) per frame, which the load stretches less; GL stages end with glFinish"
 header="| cg-view | load |"
 rule="|---|---|"
 for stage in input prepare scene present panel ui readback swap other; do header+=" $stage |"; rule+="---:|"; done

@@ -7,7 +7,9 @@
 #include "material_match.h"
 #include "test_support.h"
 
+#include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <glm/glm.hpp>
 #include <nlohmann/json.hpp>
 #include <thread>
@@ -557,6 +559,54 @@ TEST_CASE("compare models: --match and --right refused where they mean nothing, 
     r = view(bunny + " --match --frames 1");
     CHECK(r.exitCode == 1);
     CHECK(contains(r.output, "need --compare models"));
+}
+
+// Item 8 of issue 14 (frame time): the GL path draws into the window's sRGB back buffer,
+// not a float target and a present pass; the picture is the same to a rounding step of
+// the 8-bit encoding. --orbit-demo turns the camera every frame, and --print-frame-time
+// names each stage (bench/view_frame_time.sh reads that line; its figures are not tested).
+TEST_CASE("cg-view draws the GL path into the window as through a float target; frame stages printed", "[viewer]") {
+    if (!haveXvfb()) return;
+    const std::string dir = cg::test::tempDir("viewer_direct");
+    const std::string bunny = quoted(sourcePath("meshes/scenes/a3_bunny.json")) + " --impl " + implementation() +
+                              " --shading phong --no-ui --size 480x270 --frames 8 --print-frame-time";
+    const cg::test::CommandResult direct = view(bunny + " --orbit-demo 5 --screenshot " + quoted(dir + "/direct.png"));
+    INFO(direct.output);
+    REQUIRE(direct.exitCode == 0);
+    const cg::test::CommandResult floatTarget =
+        run("CG_VIEW_FLOAT_TARGET=1 " + std::string(kXvfb) + quoted(program("cg-view")) + " " + bunny +
+            " --orbit-demo 5 --screenshot " + quoted(dir + "/float.png"));
+    INFO(floatTarget.output);
+    REQUIRE(floatTarget.exitCode == 0);
+    const cg::test::CommandResult still = view(bunny + " --screenshot " + quoted(dir + "/still.png"));
+    REQUIRE(still.exitCode == 0);
+    for (const char* stage : {"input", "prepare", "scene", "present", "panel", "ui", "readback", "swap", "other"}) {
+        CHECK(contains(direct.output, std::string(stage) + " "));
+    }
+    CHECK(contains(direct.output, "frame stages (ms, mean/p95): input "));
+    CHECK(contains(floatTarget.output, "GL views drawn through a float target"));
+    // Xvfb's GLX visuals offer sRGB; a server without one keeps the float target.
+    if (!contains(direct.output, "GL views drawn into the window")) {
+        WARN("this X server offers no sRGB-capable visual: both runs drew through the float target");
+    }
+
+    const cg::Image a = cg::readPng(dir + "/direct.png"), b = cg::readPng(dir + "/float.png");
+    const cg::Image c = cg::readPng(dir + "/still.png");
+    REQUIRE(a.width == b.width);
+    REQUIRE(a.height == b.height);
+    int worst = 0;
+    size_t differing = 0;
+    for (size_t i = 0; i < a.pixels.size(); ++i) {
+        const glm::vec3 x = cg::srgbEncode(a.pixels[i]) * 255.0f, y = cg::srgbEncode(b.pixels[i]) * 255.0f;
+        int d = 0;
+        for (int k = 0; k < 3; ++k) d = std::max(d, static_cast<int>(std::lround(std::abs(x[k] - y[k]))));
+        worst = std::max(worst, d);
+        differing += d > 0 ? 1 : 0;
+    }
+    INFO("pixels that differ: " << differing << " of " << a.pixels.size());
+    CHECK(worst <= 1);
+    // Turned by 40 degrees (5 a frame, 8 frames), the bunny is elsewhere in the picture.
+    CHECK(cg::compareImages(a, c).maxAbs > 0.1);
 }
 
 // The panel under XTest (Python's ctypes, as the --demo paging test): "edit: right", then

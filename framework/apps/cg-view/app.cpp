@@ -440,9 +440,14 @@ void App::drawViews(std::vector<View>& views, int fbWidth, int fbHeight) {
         View& view = views[static_cast<size_t>(side)];
         const Rect rect = viewRect(side, sides, fbWidth, fbHeight);
         if (rect.width <= 0 || rect.height <= 0) continue;
+        // The GL path draws into the window itself where its back buffer encodes sRGB
+        // (display.h); the software path's image goes through the target.
+        const bool direct = view.path == RenderPath::GL && window_.srgbBackBuffer();
+        if (direct) targets_[side].drawIntoWindow(rect);
         report(side, view.impl->draw(view.path, view.scene, targets_[side], rect.width, rect.height));
         times_.mark(FrameStage::Scene);
-        presenter_.present(targets_[side].texture(), rect, view.path == RenderPath::Software);
+        if (direct) targets_[side].release();
+        else presenter_.present(targets_[side].texture(), rect, view.path == RenderPath::Software);
         times_.mark(FrameStage::Present);
     }
     for (int side = sides; side < 2; ++side) report(side, "");
@@ -554,7 +559,8 @@ int App::run() {
         std::printf("frame time: mean %.2f ms, p95 %.2f ms over %zu frames (%dx%d, %s path%s, %s)\n", times_.mean(),
                     times_.p95(), times_.count(), fbWidth, fbHeight, toString(path_),
                     compare_ == Compare::None ? "" : ", side by side", showUi_ ? "panel shown" : "no panel");
-        std::printf("frame %s\n", times_.stageLine().c_str());
+        std::printf("frame %s; GL views drawn %s\n", times_.stageLine().c_str(),
+                    window_.srgbBackBuffer() ? "into the window" : "through a float target");
     }
     return 0;
 }

@@ -45,9 +45,29 @@ void RenderTarget::allocate(int width, int height) {
     }
 }
 
+void RenderTarget::drawIntoWindow(const Rect& rect) {
+    inWindow_ = true;
+    window_ = rect;
+}
+
+void RenderTarget::release() {
+    if (!inWindow_) return;
+    inWindow_ = false;
+    glDisable(GL_SCISSOR_TEST);
+    glDisable(GL_FRAMEBUFFER_SRGB);
+}
+
 void RenderTarget::bind(int width, int height) {
     width = std::max(width, 1);
     height = std::max(height, 1);
+    if (inWindow_) {
+        glBindFramebuffer(GL_FRAMEBUFFER, 0);
+        glViewport(window_.x, window_.y, width, height);
+        glScissor(window_.x, window_.y, width, height);
+        glEnable(GL_SCISSOR_TEST);
+        glEnable(GL_FRAMEBUFFER_SRGB);
+        return;
+    }
     if (width != width_ || height != height_ || !framebuffer_) allocate(width, height);
     glBindFramebuffer(GL_FRAMEBUFFER, framebuffer_);
     glViewport(0, 0, width, height);

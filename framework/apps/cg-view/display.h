@@ -16,13 +16,25 @@ struct Rect {
     float aspect() const { return height > 0 ? static_cast<float>(width) / static_cast<float>(height) : 1.0f; }
 };
 
-// A float colour texture with depth, resized on demand, to draw a view into.
+// A float colour texture with depth, resized on demand, to draw a view into; or, for
+// the GL path where the window's back buffer is sRGB-capable (Window::srgbBackBuffer),
+// a rectangle of the back buffer itself, written with GL_FRAMEBUFFER_SRGB: the same
+// encoding as the present pass (to a rounding step) without that pass over every pixel.
+// The bunny at 1280x720 on llvmpipe: the pass took 7 ms of CPU a frame, encoding on
+// write costs 2 to 3 of them back (bench/view_frame_time.sh prints both).
+// CG_VIEW_FLOAT_TARGET=1 in the environment keeps the float target (to compare).
 class RenderTarget {
 public:
     RenderTarget() = default;
     ~RenderTarget();
     RenderTarget(const RenderTarget&) = delete;
     RenderTarget& operator=(const RenderTarget&) = delete;
+
+    // Until release(), bind() binds this rectangle of the window's back buffer: scissored
+    // (the scene's clear stays inside it), sRGB-encoding its writes.
+    void drawIntoWindow(const Rect& rect);
+    // Back to the texture; scissor and sRGB writes off (ImGui's colours are sRGB already).
+    void release();
 
     // Binds it for drawing at width x height (reallocating when the size changed).
     void bind(int width, int height);
@@ -33,6 +45,8 @@ public:
 private:
     void allocate(int width, int height);
     int width_ = 0, height_ = 0;
+    bool inWindow_ = false;
+    Rect window_;
     unsigned framebuffer_ = 0, colour_ = 0, depth_ = 0;
 };
 

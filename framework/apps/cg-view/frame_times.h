@@ -8,6 +8,7 @@
 #include <cstddef>
 #include <cstdio>
 #include <string>
+#include <time.h>
 #include <vector>
 
 namespace cg::view {
@@ -50,12 +51,15 @@ public:
             milliseconds_.push_back(std::chrono::duration<double, std::milli>(now - last_).count());
             if (finish_) {
                 for (size_t s = 0; s < kStages; ++s) stageMilliseconds_[s].push_back(current_[s]);
+                for (size_t s = 0; s < kStages; ++s) stageCpu_[s] += currentCpu_[s];
             }
         }
         started_ = true;
         last_ = now;
         mark_ = now;
+        cpuMark_ = processCpuMilliseconds();
         current_.fill(0.0);
+        currentCpu_.fill(0.0);
     }
     // The stage that ends now: the time since the previous mark (or the frame's start)
     // is counted to it. A stage marked twice in a frame (two views) adds up.
@@ -63,8 +67,11 @@ public:
         if (!finish_) return;
         if (stage == FrameStage::Scene || stage == FrameStage::Present || stage == FrameStage::Ui) finish_();
         const auto now = Clock::now();
+        const double cpu = processCpuMilliseconds();
         current_[static_cast<size_t>(stage)] += std::chrono::duration<double, std::milli>(now - mark_).count();
+        currentCpu_[static_cast<size_t>(stage)] += cpu - cpuMark_;
         mark_ = now;
+        cpuMark_ = cpu;
     }
 
     size_t count() const { return milliseconds_.size(); }
@@ -73,12 +80,18 @@ public:
     double p95() const { return p95Of(milliseconds_); }
     double stageMean(FrameStage stage) const { return meanOf(stageMilliseconds_[static_cast<size_t>(stage)]); }
     double stageP95(FrameStage stage) const { return p95Of(stageMilliseconds_[static_cast<size_t>(stage)]); }
+    // The CPU time the whole process (llvmpipe's threads too) spent in a stage, per frame:
+    // the work, which a loaded machine stretches in wall time but does not change.
+    double stageCpuMean(FrameStage stage) const {
+        return milliseconds_.empty() ? 0.0 : stageCpu_[static_cast<size_t>(stage)] / static_cast<double>(count());
+    }
 
     // One line, "stages (ms, mean/p95): input 0.10/0.20, prepare ...", for the bench to
-    // read; empty when stages were not timed. What the marks do not cover (between the
-    // swap's end and the next frame's start: the loop's test) is "other".
+    // read. What the marks do not cover (between the swap's end and the next frame's
+    // start: the loop's test) is "other".
     std::string stageLine() const {
-        if (!finish_ || milliseconds_.empty()) return "";
+        if (!finish_) return "stages: not timed";
+        if (milliseconds_.empty()) return "stages: no frame after the warm-up";
         std::string line = "stages (ms, mean/p95):";
         double covered = 0.0;
         char buffer[64];
@@ -90,7 +103,14 @@ public:
             line += buffer;
         }
         std::snprintf(buffer, sizeof buffer, ", other %.2f", std::max(0.0, mean() - covered));
-        return line + buffer;
+        line += buffer;
+        line += "; cpu (ms, mean):";
+        for (size_t s = 0; s < kStages; ++s) {
+            const FrameStage stage = static_cast<FrameStage>(s);
+            std::snprintf(buffer, sizeof buffer, "%s %s %.2f", s == 0 ? "" : ",", toString(stage), stageCpuMean(stage));
+            line += buffer;
+        }
+        return line;
     }
 
     // The mean of the last few frames, for the panel.
@@ -123,6 +143,14 @@ private:
     void (*finish_)() = nullptr;
     std::array<double, kStages> current_{};
     std::array<std::vector<double>, kStages> stageMilliseconds_;
+    double cpuMark_ = 0.0;
+    std::array<double, kStages> currentCpu_{}, stageCpu_{};
+
+    static double processCpuMilliseconds() {
+        timespec t{};
+        clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
+        return static_cast<double>(t.tv_sec) * 1e3 + static_cast<double>(t.tv_nsec) * 1e-6;
+    }
 };
 
 }  // namespace cg::view

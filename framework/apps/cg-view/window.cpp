@@ -8,6 +8,10 @@
 #include <imgui.h>
 #include <imgui_impl_glfw.h>
 #include <imgui_impl_opengl3.h>
+#include <algorithm>
+#include <cstdlib>
+#include <string>
+#include <thread>
 #include <vector>
 
 namespace cg::view {
@@ -22,6 +26,15 @@ void rememberGlfwError(int, const char* description) { lastGlfwError = descripti
 
 Window::Window(int width, int height, const std::string& title) {
     glfwSetErrorCallback(rememberGlfwError);
+    // llvmpipe rasterizes on one thread per core by default. Beside a build the compilers
+    // are runnable too, and the scheduler shares the cores out per thread: twice as many
+    // rasterizer threads keep the viewer a larger share while it rasterizes, which is
+    // when a frame waits; the work (CPU time) is the same (bench/view_frame_time.sh).
+    // LP_NUM_THREADS set by the user wins.
+    if (!std::getenv("LP_NUM_THREADS")) {
+        const unsigned cores = std::max(1u, std::thread::hardware_concurrency());
+        setenv("LP_NUM_THREADS", std::to_string(std::min(2 * cores, 16u)).c_str(), 0);
+    }
     if (!glfwInit()) {
         throw Error("cannot open a window: " + lastGlfwError +
                     " (no display? run it on a desktop, or under xvfb-run -a -s \"-screen 0 1600x1000x24\")");
@@ -31,6 +44,10 @@ Window::Window(int width, int height, const std::string& title) {
     glfwWindowHint(GLFW_OPENGL_PROFILE, GLFW_OPENGL_CORE_PROFILE);
     glfwWindowHint(GLFW_OPENGL_FORWARD_COMPAT, GLFW_TRUE);
     glfwWindowHint(GLFW_SCALE_TO_MONITOR, GLFW_FALSE);
+    // An sRGB-capable back buffer with depth: the GL path's views are drawn into it
+    // directly, without a float target and a full-view encoding pass (display.h).
+    glfwWindowHint(GLFW_SRGB_CAPABLE, GLFW_TRUE);
+    glfwWindowHint(GLFW_DEPTH_BITS, 24);
     window_ = glfwCreateWindow(width, height, title.c_str(), nullptr, nullptr);
     if (!window_) {
         glfwTerminate();
@@ -48,6 +65,12 @@ Window::Window(int width, int height, const std::string& title) {
     cg::gl::pinLoadedLibraries();  // GLX's driver stays loaded until exit (cg/gl/context.h)
     // Frame times are measured, not capped: no wait for the vertical blank.
     glfwSwapInterval(0);
+    GLint encoding = GL_LINEAR, depthBits = 0;
+    glGetFramebufferAttachmentParameteriv(GL_FRAMEBUFFER, GL_BACK_LEFT, GL_FRAMEBUFFER_ATTACHMENT_COLOR_ENCODING,
+                                          &encoding);
+    glGetFramebufferAttachmentParameteriv(GL_FRAMEBUFFER, GL_DEPTH, GL_FRAMEBUFFER_ATTACHMENT_DEPTH_SIZE, &depthBits);
+    srgb_ = encoding == GL_SRGB && depthBits >= 24 && !std::getenv("CG_VIEW_FLOAT_TARGET");
+    glGetError();  // a driver that rejects either query leaves srgb_ false, and no error behind
 
     IMGUI_CHECKVERSION();
     ImGui::CreateContext();

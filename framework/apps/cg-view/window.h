@@ -32,9 +32,13 @@ public:
     Image readBackBuffer() const;
     // "llvmpipe (LLVM 15.0.6, 256 bits) / 4.5 (Core Profile) Mesa 22.3.6"
     std::string glDescription() const;
+    // The back buffer encodes sRGB on writes under GL_FRAMEBUFFER_SRGB (and has a depth
+    // buffer): the GL path can draw a view straight into it (display.h, RenderTarget).
+    bool srgbBackBuffer() const { return srgb_; }
 
 private:
     GLFWwindow* window_ = nullptr;
+    bool srgb_ = false;
 };
 
 }  // namespace cg::view

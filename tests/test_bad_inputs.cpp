@@ -512,7 +512,9 @@ TEST_CASE("bad input: a reference PNG of the wrong size costs only its test, whi
     const std::string output = onlyThisFails(rubric.grade(), "bad.size.software", {"error"});
     CHECK_THAT(output, Contains("references/bad.size.software.png"));
     CHECK_THAT(output, Contains("7x5"));
-    CHECK_THAT(output, Contains("384x160"));
+    // The size the good image test's scene renders at (its "image" entry).
+    const cg::Scene scene = cg::loadScene(cg::test::sourcePath("meshes/scenes/a3_shading_modes.json"));
+    CHECK_THAT(output, Contains(std::to_string(scene.width) + "x" + std::to_string(scene.height)));
     CHECK_THAT(output, Contains("cg-grade bless"));
 }
 

@@ -6,6 +6,7 @@
 #include "test_support.h"
 
 #include "cg/image.h"
+#include "cg/scene.h"
 
 #include <catch2/catch.hpp>
 #include <filesystem>
@@ -94,6 +95,52 @@ TEST_CASE("the HTML report is one self-contained file: every image embedded, no 
     CHECK(count(html, "src=\"data:image/png;base64,") >= 3);
     CHECK_THAT(html, Contains("error map"));
     CHECK_THAT(html, Contains("Properties of your functions"));
+}
+
+// Each image opens large on a click, without a script: the figure is the target of the
+// link around its image (report.css shows a targeted figure over the page) and holds a
+// link back to its test; each image states its size, so that the page does not reflow
+// while it loads and the reader sees it at the size it was graded at.
+TEST_CASE("the HTML report: every image carries its size and opens large on a click", "[reports]") {
+    const cg::test::Graded& g = failingRun();
+    REQUIRE(g.exitCode == 0);
+    const std::string html = cg::test::readText(g.reportDir + "/index.html");
+    const std::vector<std::string> images = elements(html, "img");
+    // The failing image test's render, reference and error map, and the lobe plot.
+    REQUIRE(images.size() >= 4);
+    std::set<std::string> ids;
+    for (const std::string& img : images) {
+        INFO(img.substr(0, 120) << "..." << img.substr(img.size() - std::min<size_t>(img.size(), 120)));
+        CHECK(std::stoi("0" + attribute(img, "width")) > 0);
+        CHECK(std::stoi("0" + attribute(img, "height")) > 0);
+        // <figure class="zoom" id="X"><a class="open" href="#X"><img ...></a><a class="close" href="#T">
+        const size_t at = html.find(img);
+        const size_t figure = html.rfind("<figure", at);
+        REQUIRE(figure != std::string::npos);
+        const std::string figureTag = html.substr(figure, html.find('>', figure) - figure + 1);
+        const std::string id = attribute(figureTag, "id");
+        REQUIRE_FALSE(id.empty());
+        CHECK(ids.insert(id).second);  // unique: each click opens its own image
+        CHECK_THAT(attribute(figureTag, "class"), Contains("zoom"));
+        const std::string between = html.substr(figure, at - figure);
+        CHECK_THAT(between, Contains("<a class=\"open\" href=\"#" + id + "\""));
+        const size_t close = html.find("<a class=\"close\" href=\"#", at);
+        REQUIRE(close != std::string::npos);
+        CHECK(close < html.find("</figure>", at));
+        const std::string back = attribute(html.substr(close, html.find('>', close) - close + 1), "href").substr(1);
+        CHECK(count(html, "id=\"" + back + "\"") == 1);  // back to a test that is on the page
+    }
+    // The lightbox is the stylesheet's: a targeted figure over the page, its image scaled up.
+    CHECK_THAT(html, Contains("figure.zoom:target{position:fixed"));
+    CHECK_THAT(html, Contains("image-rendering:pixelated"));
+    // The failing image test's render, reference and error map, each at the scene's size.
+    const cg::Scene scene = cg::loadScene(cg::test::sourcePath("meshes/scenes/a3_materials.json"));
+    const std::string size = "width=\"" + std::to_string(scene.width) + "\" height=\"" + std::to_string(scene.height) + "\"";
+    CHECK(count(html, size) >= 3);
+    for (const char* which : {"-yours\"", "-reference\"", "-error\""}) {
+        INFO(which);
+        CHECK(count(html, which + std::string("><a class=\"open\"")) >= 1);
+    }
 }
 
 TEST_CASE("the HTML report shows what a submission prints as text, never as markup", "[reports]") {

@@ -82,6 +82,27 @@ std::string Embedder::dataUri(const std::string& relative, std::string& why) {
             height_ = static_cast<int>(h);
         }
     }
+    if (extension == ".svg") {
+        // The root element's own width and height (the grader's plots state them in pixels).
+        const size_t svg = data.find("<svg");
+        const size_t end = svg == std::string::npos ? svg : data.find('>', svg);
+        auto length = [&](const char* name) {
+            const std::string key = std::string(" ") + name + "=\"";
+            const size_t at = data.find(key, svg);
+            if (end == std::string::npos || at == std::string::npos || at > end) return 0;
+            const size_t digits = at + key.size();
+            size_t stop = digits;
+            while (stop < end && stop < digits + 6 && data[stop] >= '0' && data[stop] <= '9') ++stop;
+            // Only a plain count of pixels ("720" or "720px"); "50%" or "10em" are left to the browser.
+            const bool pixels = stop > digits && (data[stop] == '"' || data.compare(stop, 3, "px\"") == 0);
+            return pixels ? std::stoi(data.substr(digits, stop - digits)) : 0;
+        };
+        const int w = length("width"), h = length("height");
+        if (w > 0 && h > 0 && w <= 16384 && h <= 16384) {
+            width_ = w;
+            height_ = h;
+        }
+    }
     used_ += size;
     return std::string("data:") + mime + ";base64," + base64Encode(data);
 }

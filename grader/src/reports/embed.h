@@ -18,8 +18,8 @@ public:
     std::string image(const std::string& relative, const std::string& alt);
 
 private:
-    // The file as a data: URI, its size noted for the <img> when it is a PNG; "" and
-    // `why` when it is not embedded.
+    // The file as a data: URI, its size noted for the <img> (a PNG's IHDR, an SVG's root
+    // width and height); "" and `why` when it is not embedded.
     std::string dataUri(const std::string& relative, std::string& why);
 
     std::string dir_;

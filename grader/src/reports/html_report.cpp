@@ -105,7 +105,23 @@ std::string otherMetrics(const TestResult& r) {
     return rows.empty() ? std::string() : "<table class=\"metrics\">" + rows + "</table>";
 }
 
-std::string testBody(const TestResult& r, Embedder& embed, const HtmlReportLimits& limits, bool failed) {
+// One of a test's images, shown at its own size and, clicked, large over the page: a
+// lightbox made of CSS alone (:target; the report runs no script, see report.css). The
+// figure's id is the link's target; anywhere in the opened view links back to the test.
+// An image that is not embedded is its box saying why, with nothing to click.
+std::string zoomableFigure(Embedder& embed, const std::string& relative, const std::string& alt,
+                           const std::string& caption, const std::string& id, const std::string& back,
+                           const char* extraClass = "") {
+    const std::string image = embed.image(relative, alt);
+    const std::string figcaption = caption.empty() ? std::string() : "<figcaption>" + caption + "</figcaption>";
+    if (image.rfind("<img", 0) != 0) return "<figure>" + image + figcaption + "</figure>";
+    return std::string("<figure class=\"zoom") + extraClass + "\" id=\"" + id + "\"><a class=\"open\" href=\"#" + id +
+           "\" title=\"click to enlarge\">" + image + "</a><a class=\"close\" href=\"#" + back +
+           "\" title=\"back to the test\"></a>" + figcaption + "</figure>";
+}
+
+std::string testBody(const TestResult& r, const std::string& anchor, Embedder& embed, const HtmlReportLimits& limits,
+                     bool failed) {
     std::string html;
     if (!r.summary.empty()) html += "<div class=\"summary\">" + htmlEscape(r.summary) + "</div>";
     if (!r.details.empty()) {
@@ -114,20 +130,19 @@ std::string testBody(const TestResult& r, Embedder& embed, const HtmlReportLimit
     }
     if (isImageTest(r)) {
         html += "<div class=\"images\">";
-        html += "<figure>" + embed.image(r.renderImage, "your render") + "<figcaption>yours</figcaption></figure>";
+        html += zoomableFigure(embed, r.renderImage, "your render", "yours", anchor + "-yours", anchor);
         if (failed) {
-            html += "<figure>" + embed.image(r.referenceImage, "the reference") +
-                    "<figcaption>reference</figcaption></figure>";
-            html += "<figure>" + embed.image(r.errorImage, "error map") +
-                    "<figcaption>error map (FLIP; bright = more different)</figcaption></figure>";
+            html += zoomableFigure(embed, r.referenceImage, "the reference", "reference", anchor + "-reference", anchor);
+            html += zoomableFigure(embed, r.errorImage, "error map", "error map (FLIP; bright = more different)",
+                                   anchor + "-error", anchor);
         }
         html += "</div>" + imageMetrics(r);
     } else {
         html += otherMetrics(r);
     }
     if (!r.plotImage.empty()) {
-        html += "<div class=\"label\">lobe plot: yours against the reference</div><div class=\"images\"><figure class=\"plot\">" +
-                embed.image(r.plotImage, "lobe plot") + "</figure></div>";
+        html += "<div class=\"label\">lobe plot: yours against the reference</div><div class=\"images\">" +
+                zoomableFigure(embed, r.plotImage, "lobe plot", "", anchor + "-plot", anchor, " plot") + "</div>";
     }
     if (!r.output.empty()) {
         html += std::string("<details class=\"output\"") + (failed ? " open" : "") + "><summary>what your code printed (" +
@@ -326,7 +341,7 @@ std::string renderHtmlReport(const std::vector<TestResult>& graded, const HtmlRe
             html += std::string("<section class=\"test ") + statusInfo(r.status).htmlClass + "\" id=\"" + anchors[i] + "\">\n<h3>" +
                     badge(r.status) + "<span class=\"mono\">" + htmlEscape(r.id) + "</span><span>" + htmlEscape(r.name) +
                     "</span><span class=\"pts\">" + points(r.score) + " / " + points(r.maxScore) + "</span></h3>\n" +
-                    testBody(r, embed, limits, true) + "\n</section>\n";
+                    testBody(r, anchors[i], embed, limits, true) + "\n</section>\n";
         }
     }
 
@@ -365,7 +380,7 @@ std::string renderHtmlReport(const std::vector<TestResult>& graded, const HtmlRe
             html += std::string("<details class=\"test pass\" id=\"") + anchors[i] + "\"><summary>" + badge(r.status) +
                     "<span class=\"mono\">" + htmlEscape(r.id) + "</span><span>" + htmlEscape(r.name) +
                     "</span><span class=\"pts\">" + points(r.score) + " / " + points(r.maxScore) + "</span></summary>\n" +
-                    testBody(r, embed, limits, false) + "\n</details>\n";
+                    testBody(r, anchors[i], embed, limits, false) + "\n</details>\n";
         }
     }
     html += "<footer>Written by cg-grade. The same results are in results.json (Gradescope) and junit.xml in the "

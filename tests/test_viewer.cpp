@@ -6,6 +6,7 @@
 #include "cg/scene.h"
 #include "material_match.h"
 #include "test_support.h"
+#include "viewer_support.h"
 
 #include <algorithm>
 #include <chrono>
@@ -19,44 +20,7 @@ namespace {
 using cg::test::program;
 using cg::test::run;
 using cg::test::sourcePath;
-
-const char* kXvfb = "xvfb-run -a -s \"-screen 0 1600x1000x24\" ";
-
-bool haveXvfb() {
-    static const bool found = run("command -v xvfb-run").exitCode == 0;
-    if (!found) WARN("skipped: xvfb-run is not installed (Debian: xvfb), so cg-view cannot open a window here");
-    return found;
-}
-
-// cg-render's reference images need headless GL (OSMesa or EGL).
-bool haveHeadlessGl() {
-    std::string why;
-    if (cg::test::headlessGl(&why)) return true;
-    WARN("skipped: cg-render needs headless GL for the reference image: " << why);
-    return false;
-}
-
-// The solutions where this tree has them (their images show something), else the stubs.
-std::string implementation() {
-    const cg::RuntimeConfig config = cg::RuntimeConfig::loadFile(std::string(CG_TEST_BINARY_DIR) + "/cg-config.json");
-    return config.hasModule("solution") ? "solution" : "submission";
-}
-
-std::string quoted(const std::string& s) { return "'" + s + "'"; }
-
-cg::test::CommandResult view(const std::string& arguments) {
-    return run(std::string(kXvfb) + quoted(program("cg-view")) + " " + arguments);
-}
-
-// cg-render's image of the scene at width x height on a path.
-cg::Image offscreen(const std::string& scene, const std::string& path, int width, int height, const std::string& out) {
-    const cg::test::CommandResult r = run(quoted(program("cg-render")) + " " + quoted(scene) + " --impl " + implementation() +
-                                    " --path " + path + " --width " + std::to_string(width) + " --height " +
-                                    std::to_string(height) + " -o " + quoted(out));
-    INFO(r.output);
-    REQUIRE(r.exitCode == 0);
-    return cg::readPng(out);
-}
+using namespace cg::test::viewer;
 
 cg::Image crop(const cg::Image& image, int x0, int width) {
     cg::Image part(width, image.height);
@@ -64,17 +28,6 @@ cg::Image crop(const cg::Image& image, int x0, int width) {
         for (int x = 0; x < width; ++x) part.at(x, y) = image.at(x0 + x, y);
     }
     return part;
-}
-
-// The same llvmpipe draws both (GLX here, OSMesa or EGL there), through 8-bit sRGB
-// either way: they may differ by a rounding step, not by a feature.
-void requireSame(const cg::Image& window, const cg::Image& reference, const std::string& what) {
-    REQUIRE(window.width == reference.width);
-    REQUIRE(window.height == reference.height);
-    const cg::ImageComparison c = cg::compareImages(window, reference);
-    INFO(what << ": FLIP mean " << c.flipMean << ", max abs " << c.maxAbs << ", PSNR " << c.psnr);
-    CHECK(c.flipMean < 0.01);
-    CHECK(c.maxAbs < 0.05);
 }
 
 bool contains(const std::string& text, const std::string& part) { return text.find(part) != std::string::npos; }
@@ -145,7 +98,7 @@ TEST_CASE("cg-view side by side: GL and software with one camera", "[viewer]") {
     INFO(r.output);
     REQUIRE(r.exitCode == 0);
     const cg::Image window = cg::readPng(shot);
-    // Each half has the scene's own size (384x160), so each shows the scene's framing.
+    // Each half is 384x160, the scene's aspect (2.4:1), so each shows the scene's framing.
     REQUIRE(window.width == 768);
     requireSame(crop(window, 0, 384), offscreen(scene, "gl", 384, 160, dir + "/gl.png"), "left, GL");
     requireSame(crop(window, 384, 384), offscreen(scene, "software", 384, 160, dir + "/sw.png"), "right, software");
@@ -171,7 +124,7 @@ TEST_CASE("cg-view hot reload: a broken save keeps the last good shader, a fixed
     // In the background, its pid in a file: the test edits the shader while it runs and
     // stops it with SIGTERM, which cg-view answers by finishing the frame and exiting 0.
     const std::string script = dir + "/run.sh";
-    cg::test::writeText(script, "#!/bin/sh\n" + std::string(kXvfb) + "sh -c 'echo $$ > " + pid + "; exec " +
+    cg::test::writeText(script, "#!/bin/sh\n" + std::string(xvfb()) + "sh -c 'echo $$ > " + pid + "; exec " +
                                     program("cg-view") + " " + sourcePath("meshes/scenes/a3_bunny.json") +
                                     " --impl " + implementation() + " --shader-dir " + shaders +
                                     " --size 320x240 --frames 100000' > " + log + " 2>&1\necho $? > " + rc + "\n");
@@ -574,7 +527,7 @@ TEST_CASE("cg-view draws the GL path into the window as through a float target; 
     INFO(direct.output);
     REQUIRE(direct.exitCode == 0);
     const cg::test::CommandResult floatTarget =
-        run("CG_VIEW_FLOAT_TARGET=1 " + std::string(kXvfb) + quoted(program("cg-view")) + " " + bunny +
+        run("CG_VIEW_FLOAT_TARGET=1 " + std::string(xvfb()) + quoted(program("cg-view")) + " " + bunny +
             " --orbit-demo 5 --screenshot " + quoted(dir + "/float.png"));
     INFO(floatTarget.output);
     REQUIRE(floatTarget.exitCode == 0);

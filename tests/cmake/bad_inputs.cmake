@@ -98,14 +98,19 @@ endfunction()
 foreach(_source
     framework/src/error.cpp framework/src/json_util.cpp framework/src/material_presets.cpp
     framework/src/mesh_obj.cpp framework/src/mesh_procedural.cpp framework/src/scene.cpp
-    framework/src/image.cpp framework/src/brdf_table.cpp tests/fuzz/third_party.cpp)
+    framework/src/image.cpp framework/src/brdf_table.cpp tests/fuzz/third_party.cpp
+    # A scene may ask for the environment light, which the loader bakes (with the
+    # gonioreflectometer's exact Fresnel, on the pool of threads).
+    framework/src/environment_light.cpp framework/src/measure/gonioreflectometer.cpp
+    framework/src/measure/height_field.cpp framework/src/parallel.cpp)
   _cg_fuzz_object(_obj "${_src}/${_source}")
   get_filename_component(_name "${_source}" NAME_WE)
   set(_fuzz_obj_${_name} "${_obj}")
 endforeach()
 
 set(_fuzz_needs_obj error mesh_obj third_party)
-set(_fuzz_needs_scene error json_util material_presets mesh_obj mesh_procedural scene brdf_table third_party)
+set(_fuzz_needs_scene error json_util material_presets mesh_obj mesh_procedural scene brdf_table third_party
+    environment_light gonioreflectometer height_field parallel)
 set(_fuzz_needs_brdf error brdf_table)
 set(_fuzz_needs_png error image third_party)
 

@@ -15,5 +15,12 @@ if(TARGET cg-view)
     target_include_directories(test_lobe3d PRIVATE "${CMAKE_SOURCE_DIR}/framework/apps/cg-view")
     target_link_libraries(test_lobe3d PRIVATE cg_imgui_backends)
     add_dependencies(test_lobe3d cg-view cg_course_solution)
+    # The lecture demo: the Mach-band profile (profile_plot.cpp compiled in, ImGui and GL
+    # only to link its window), affine interpolation and every slide against docs/slides/.
+    cg_add_catch_test(test_demo_view "${CMAKE_SOURCE_DIR}/framework/apps/cg-view/profile_plot.cpp"
+                      "${CMAKE_SOURCE_DIR}/framework/apps/cg-view/demo_list.cpp")
+    target_include_directories(test_demo_view PRIVATE "${CMAKE_SOURCE_DIR}/framework/apps/cg-view")
+    target_link_libraries(test_demo_view PRIVATE cg_imgui_backends)
+    add_dependencies(test_demo_view cg-view cg-render cg_course_solution)
   endif()
 endif()

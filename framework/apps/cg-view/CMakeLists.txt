@@ -20,6 +20,7 @@ add_executable(cg-view
   material_match.cpp
   orbit_camera.cpp
   panel.cpp
+  profile_plot.cpp
   scene_view.cpp
   sh_panel.cpp
   shader_watch.cpp

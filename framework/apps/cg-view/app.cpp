@@ -57,7 +57,10 @@ App::App(const Options& options)
       config_(RuntimeConfig::load()),
       loaded_(loadScene(options.scenePath)),
       scene_(loaded_),
-      window_(options.width, options.height, "cg-view: " + displayPath(options.scenePath)),
+      // --size scene (0 x 0 here): the window at the scene's image size, so that with
+      // --no-ui it shows what cg-render writes, pixel for pixel.
+      window_(options.width > 0 ? options.width : loaded_.width, options.height > 0 ? options.height : loaded_.height,
+              "cg-view: " + displayPath(options.scenePath)),
       tables_(config_.sourceDir + "/data") {
     impl_ = config_.module(options.impl).name;  // throws, listing the known names
     path_ = options.path == "software" ? RenderPath::Software : RenderPath::GL;
@@ -98,7 +101,8 @@ App::App(const Options& options)
         if (panel == "sh") sh_.open = true;
         else if (panel == "poi") poi_.open = true;
         else if (panel == "lobe3d") lobe3d_.open = true;
-        else throw Error("--panel " + panel + ": expected poi, sh or lobe3d");
+        else if (panel == "profile") profile_.open = true;
+        else throw Error("--panel " + panel + ": expected poi, sh, lobe3d or profile");
     }
     // The scene's own tables are offered beside data/'s, and the first of them is what
     // the plane of incidence shows unless --table says otherwise.
@@ -118,7 +122,8 @@ App::App(const Options& options)
     if (!options.fitModel.empty()) poi_.fitModel = parseFitModel(options.fitModel);
     // ImGui measures a window that sizes itself on its first frame and shows it from the
     // second: a one-frame screenshot would miss the panels.
-    if (options_.frames == 1 && (poi_.open || sh_.open || lobe3d_.open)) options_.frames = 2;
+    if (options_.frames == 1 && (poi_.open || sh_.open || lobe3d_.open || profile_.open)) options_.frames = 2;
+    affine_ = options.affine;
     if (options.shOrder >= 0) {
         if (options.shOrder > kShMaxOrder) {
             throw Error("--sh-order " + std::to_string(options.shOrder) + ": expected 0 to " + std::to_string(kShMaxOrder));
@@ -329,7 +334,7 @@ void App::handleKeys() {
     const bool model = pressed(GLFW_KEY_M), shading = pressed(GLFW_KEY_S), path = pressed(GLFW_KEY_G),
                compare = pressed(GLFW_KEY_C), tab = pressed(GLFW_KEY_TAB), reset = pressed(GLFW_KEY_R),
                hide = pressed(GLFW_KEY_H), shot = pressed(GLFW_KEY_P) | pressed(GLFW_KEY_F12),
-               quit = pressed(GLFW_KEY_ESCAPE) | pressed(GLFW_KEY_Q);
+               quit = pressed(GLFW_KEY_ESCAPE) | pressed(GLFW_KEY_Q), affine = pressed(GLFW_KEY_A);
     const bool nextDemo = pressed(GLFW_KEY_PAGE_DOWN), previousDemo = pressed(GLFW_KEY_PAGE_UP);
     if (typing) return;
     const std::vector<int> materials = selectedMaterials();
@@ -342,6 +347,12 @@ void App::handleKeys() {
                    : mode == ShadingMode::Gouraud ? ShadingMode::Phong : ShadingMode::Flat);
     }
     if (path) path_ = path_ == RenderPath::GL ? RenderPath::Software : RenderPath::GL;
+    // Affine interpolation is the rasterizer's (GL always interpolates perspective-correct):
+    // turning it on shows it on the software path.
+    if (affine) {
+        affine_ = !affine_;
+        if (affine_) path_ = RenderPath::Software;
+    }
     if (compare) {
         const bool haveOther = config_.hasModule(compareImpl_) && compareImpl_ != impl_;
         compare_ = compare_ == Compare::None ? Compare::Models
@@ -372,7 +383,10 @@ std::vector<App::View> App::views(int fbWidth, int fbHeight) const {
     base.camera = camera(viewRect(0, compare_ == Compare::None ? 1 : 2, fbWidth, fbHeight).aspect());
     const std::string model = scene_.materials.empty() ? "" : toString(scene_.materials.front().model);
     std::vector<View> views;
-    views.push_back({&self->implementation(impl_), path_, base, impl_ + " | " + toString(path_)});
+    const auto pathName = [this](RenderPath path) {
+        return std::string(toString(path)) + (path == RenderPath::Software && affine_ ? " (affine)" : "");
+    };
+    views.push_back({&self->implementation(impl_), path_, base, impl_ + " | " + pathName(path_)});
     View right = views.front();
     switch (compare_) {
         case Compare::None: return views;
@@ -387,7 +401,7 @@ std::vector<App::View> App::views(int fbWidth, int fbHeight) const {
             break;
     }
     self->attachTables(right.scene);
-    right.label = right.impl->name() + " | " + toString(right.path);
+    right.label = right.impl->name() + " | " + pathName(right.path);
     // Each side's model and, on a second line, the parameters in which it differs from the
     // other side (of the first selected material, as the panel shows it).
     if (compare_ == Compare::Models && !selectedMaterials().empty()) {
@@ -440,6 +454,7 @@ void App::drawViews(std::vector<View>& views, int fbWidth, int fbHeight) {
         View& view = views[static_cast<size_t>(side)];
         const Rect rect = viewRect(side, sides, fbWidth, fbHeight);
         if (rect.width <= 0 || rect.height <= 0) continue;
+        view.impl->setAffine(affine_);
         // The GL path draws into the window itself where its back buffer encodes sRGB
         // (display.h); the software path's image goes through the target.
         const bool direct = view.path == RenderPath::GL && window_.srgbBackBuffer();
@@ -450,6 +465,9 @@ void App::drawViews(std::vector<View>& views, int fbWidth, int fbHeight) {
         else presenter_.present(targets_[side].texture(), rect, view.path == RenderPath::Software);
         times_.mark(FrameStage::Present);
     }
+    // The profile reads the left view's pixels before any panel is drawn over them.
+    const Rect left = viewRect(0, sides, fbWidth, fbHeight);
+    profile_.capture(left.x, left.y, left.width, left.height);
     for (int side = sides; side < 2; ++side) report(side, "");
 }
 
@@ -476,6 +494,31 @@ void App::drawOverlays(const std::vector<View>& views) {
         if (showUi_) drawTodoBar(view.impl->todos(view.path), topLeft.x, todoY, width, side);
         drawErrorBar(errors_[side], topLeft.x, 0.0f, width, height, errorExpanded_[side], side);
     }
+    // The demo's slide and what to look at, across the views' bottom, where the audience
+    // reads it with the picture (an error strip, drawn in the same place, wins: it is the
+    // thing to fix).
+    const bool anyError = !errors_[0].empty() || !errors_[1].empty();
+    if (showUi_ && !options_.caption.empty() && !anyError) {
+        const float viewsWidth = static_cast<float>(fbWidth - panelWidth(fbWidth)) / scale.x;
+        const float bottom = static_cast<float>(fbHeight) / scale.y;
+        ImDrawList* list = ImGui::GetForegroundDrawList();
+        const float wrap = viewsWidth - 16.0f;
+        const ImVec2 text = ImGui::CalcTextSize(options_.caption.c_str(), nullptr, false, wrap);
+        list->AddRectFilled(ImVec2(0.0f, bottom - text.y - 12.0f), ImVec2(viewsWidth, bottom), IM_COL32(0, 0, 0, 190));
+        list->AddText(nullptr, 0.0f, ImVec2(8.0f, bottom - text.y - 6.0f), IM_COL32(240, 240, 240, 255),
+                      options_.caption.c_str(), nullptr, wrap);
+    }
+}
+
+// Over the left view, at its bottom right, clear of the panel and of the 3D lobe.
+void App::drawProfile(int fbWidth, int fbHeight, int sides) {
+    if (!profile_.open) return;
+    const ImVec2 scale(ImGui::GetIO().DisplayFramebufferScale);
+    const Rect left = viewRect(0, sides, fbWidth, fbHeight);
+    const float viewWidth = static_cast<float>(left.width) / scale.x, viewHeight = static_cast<float>(left.height) / scale.y;
+    const float width = std::min(440.0f, viewWidth - 16.0f);
+    profile_.draw(viewWidth - width - 8.0f, std::max(28.0f, viewHeight - 350.0f), width,
+                  static_cast<float>(left.x) / scale.x, 0.0f, viewWidth, viewHeight);
 }
 
 void App::saveScreenshot(const std::string& path) {
@@ -529,6 +572,7 @@ int App::run() {
             drawPanel(fbWidth, fbHeight);
             drawA4Panels(fbWidth);
             drawLobe3d(fbWidth);
+            drawProfile(fbWidth, fbHeight, static_cast<int>(current.size()));
         }
         times_.mark(FrameStage::Panel);
         window_.drawUi();

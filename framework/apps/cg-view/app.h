@@ -10,6 +10,7 @@
 #include "lobe3d.h"
 #include "lobe_plot.h"
 #include "orbit_camera.h"
+#include "profile_plot.h"
 #include "scene_view.h"
 #include "sh_panel.h"
 #include "shader_watch.h"
@@ -34,7 +35,7 @@ struct Options {
     std::string compareImpl = "solution";
     std::string shaderDir;         // searched first for student shader files
     std::string model, shading;    // override every object's, at the start
-    int width = 1280, height = 720;
+    int width = 1280, height = 720;  // 0 x 0: the scene's image size (--size scene)
     int threads = 0;               // software path; 0: every core
     bool noUi = false;
     int frames = 0;                // > 0: quit after this many frames
@@ -48,6 +49,8 @@ struct Options {
     float thetaI = -1.0f;             // the plane-of-incidence panel's θi, degrees; < 0: its default
     std::string fitModel;             // its fitted model: "blinn-phong" or "cook-torrance"
     bool demo = false;                // --demo: PageDown/PageUp end run() asking for the next/previous scene
+    std::string caption;              // shown in a strip at the window's bottom (the demo's slide and caption)
+    bool affine = false;              // the software path's interpolation affine at the start (slide 59)
 };
 
 // A signal handler: the frame loop ends after the current frame.
@@ -85,6 +88,7 @@ private:
     void drawAssignment4();                     // panel.cpp: the buttons that open A4's panels
     void drawA4Panels(int fbWidth);             // panel.cpp: the panels themselves
     void drawLobe3d(int fbWidth);               // the 3D lobe of the selected material
+    void drawProfile(int fbWidth, int fbHeight, int sides);  // the Mach-band profile of the left view
     void drawOverlays(const std::vector<View>& views);
 
     // Editing.
@@ -138,6 +142,7 @@ private:
     std::string panelLine_;  // what the panel offers, as last printed (panel.cpp)
     std::string printed_[2];  // what stderr was last told, so each error prints once
     bool todosPrinted_ = false;
+    bool affine_ = false;  // the software path interpolates affinely (A toggles it)
 
     FrameTimes times_;
     int frame_ = 0;
@@ -151,6 +156,7 @@ private:
     ShPanel sh_;
     TableLibrary tables_;
     Lobe3dPanel lobe3d_;
+    ProfilePanel profile_;
     IncidencePanel poi_{tables_};  // after impls_: its background fits use their modules
 };
 

@@ -19,11 +19,27 @@ std::vector<Demo> loadDemoList(const std::string& path) {
     for (size_t i = 0; i < list.size(); ++i) {
         const json::Node entry = list[i];
         if (!entry.isObject()) entry.error("expected an object with scene, slides and caption");
-        entry.allowKeys({"scene", "slides", "caption"});
+        entry.allowKeys({"scene", "slides", "caption", "panels", "path", "affine"});
         Demo demo;
         demo.scene = (folder / entry.get("scene").string()).lexically_normal().string();
         demo.slides = entry.get("slides").string();
         demo.caption = entry.get("caption").string();
+        if (entry.has("panels")) {
+            const json::Node panels = entry.get("panels");
+            if (!panels.isArray()) panels.error("expected a list of panels, e.g. [\"profile\"]");
+            for (size_t p = 0; p < panels.size(); ++p) {
+                const std::string name = panels[p].string();
+                if (name != "poi" && name != "sh" && name != "lobe3d" && name != "profile") {
+                    panels[p].error("expected poi, sh, lobe3d or profile");
+                }
+                demo.panels.push_back(name);
+            }
+        }
+        demo.path = entry.string("path", "");
+        if (!demo.path.empty() && demo.path != "gl" && demo.path != "software") {
+            entry.get("path").error("expected gl or software");
+        }
+        demo.affine = entry.boolean("affine", false);
         // Checked here rather than when the lecturer pages to it: a typo found mid-lecture
         // is too late.
         if (!std::filesystem::is_regular_file(demo.scene)) {

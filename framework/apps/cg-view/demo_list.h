@@ -10,6 +10,9 @@ struct Demo {
     std::string scene;    // the scene file, resolved against the list's folder
     std::string slides;   // the slide(s) it illustrates, as the lecture numbers them: "59"
     std::string caption;  // one line: what to look at
+    std::vector<std::string> panels;  // panels it opens (cg-view --panel's names): "profile"
+    std::string path;                 // "gl" or "software"; empty: the command line's
+    bool affine = false;              // the software path interpolates affinely (slide 59)
 };
 
 // Reads a demo list; throws cg::Error naming the file and the key for a bad entry, an

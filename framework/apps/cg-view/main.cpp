@@ -18,6 +18,7 @@
 
 #include <CLI/CLI.hpp>
 #include <csignal>
+#include <filesystem>
 #include <cstdio>
 
 int main(int argc, char** argv) {
@@ -47,11 +48,13 @@ int main(int argc, char** argv) {
                    "a folder searched first for the student shader files (e.g. a copy of assignments/shaders)");
     cli.add_option("--model", o.model, "every material's reflection model at the start (lambert, phong, ...)");
     cli.add_option("--shading", o.shading, "every object's shading mode at the start (flat, gouraud, phong)");
-    cli.add_option("--size", size, "window size, WIDTHxHEIGHT (default 1280x720)");
+    cli.add_option("--size", size, "window size, WIDTHxHEIGHT (default 1280x720), or scene: the scene's image size");
     cli.add_option("--threads", o.threads, "software path: threads (0: all cores)");
     cli.add_flag("--no-ui", o.noUi, "no panel, no labels: only the 3D view (H shows the panel)");
     cli.add_option("--frames", o.frames, "quit after this many frames (scripted use)");
-    cli.add_option("--screenshot", o.screenshot, "with --frames: save the window after the last frame as this PNG");
+    cli.add_option("--screenshot", o.screenshot,
+                   "with --frames: save the window after the last frame as this PNG; with --demo, a folder that "
+                   "gets one PNG per slide (named after its scene), every slide shown once in order");
     cli.add_flag("--print-frame-time,--benchmark", o.printFrameTime,
                  "print the mean and 95th percentile frame time at the end, and each stage's");
     cli.add_option("--orbit-demo", o.orbitDegrees,
@@ -60,8 +63,12 @@ int main(int argc, char** argv) {
     cli.add_option("--panel", o.panels,
                    "open a panel at the start (repeatable): poi (a measured table in the plane of incidence, "
                    "with the fitted and the contract's model: A4T1, A4T2), sh (spherical harmonics, A4T3), lobe3d (f_r cos "
-                   "theta over the hemisphere, the selected material's)")
-        ->check(CLI::IsMember({"poi", "sh", "lobe3d"}));
+                   "theta over the hemisphere, the selected material's), profile (the brightness along a row of the view "
+                   "and a lateral-inhibition model of it: the Mach bands of slide 59)")
+        ->check(CLI::IsMember({"poi", "sh", "lobe3d", "profile"}));
+    cli.add_flag("--affine", o.affine,
+                 "the software path interpolates affinely in screen space, not perspective-correct (slide 59; "
+                 "A toggles it)");
     cli.add_option("--table", o.table, "the measured table shown first: a name in data/ (rough_gold) or a .cgbrdf file");
     cli.add_option("--theta-i", o.thetaI, "the plane-of-incidence panel's light angle, 0 to 89 degrees")
         ->check(CLI::Range(0.0f, 89.0f));
@@ -75,11 +82,12 @@ int main(int argc, char** argv) {
         std::fprintf(stderr, "cg-view: a scene file is required (or --demo)\n");
         return 2;
     }
-    if (!size.empty() && std::sscanf(size.c_str(), "%dx%d", &o.width, &o.height) != 2) {
-        std::fprintf(stderr, "cg-view: --size %s: expected WIDTHxHEIGHT, e.g. 1280x720\n", size.c_str());
+    if (size == "scene") {
+        o.width = o.height = 0;
+    } else if (!size.empty() && std::sscanf(size.c_str(), "%dx%d", &o.width, &o.height) != 2) {
+        std::fprintf(stderr, "cg-view: --size %s: expected WIDTHxHEIGHT, e.g. 1280x720, or scene\n", size.c_str());
         return 2;
-    }
-    if (o.width <= 0 || o.height <= 0 || o.width > 16384 || o.height > 16384) {
+    } else if (o.width <= 0 || o.height <= 0 || o.width > 16384 || o.height > 16384) {
         std::fprintf(stderr, "cg-view: --size %dx%d: out of range\n", o.width, o.height);
         return 2;
     }
@@ -96,6 +104,11 @@ int main(int argc, char** argv) {
         const std::vector<cg::view::Demo> demos =
             cg::view::loadDemoList(o.scenePath.empty() ? cg::view::defaultDemoList() : o.scenePath);
         const int count = static_cast<int>(demos.size());
+        // The command line's options hold on every slide; a demo adds its own panels and
+        // may ask for the software path or affine interpolation, for its slide only.
+        const cg::view::Options common = o;
+        const bool exporting = !o.screenshot.empty();
+        if (exporting) std::filesystem::create_directories(o.screenshot);
         if (demoStart > count) {
             std::fprintf(stderr, "cg-view: --demo-start %d: the list has %d demos\n", demoStart, count);
             return 2;
@@ -107,9 +120,25 @@ int main(int argc, char** argv) {
             std::printf("demo %d/%d, slide %s: %s\n  %s\n", index + 1, count, demo.slides.c_str(),
                         demo.caption.c_str(), demo.scene.c_str());
             std::fflush(stdout);
-            o.scenePath = demo.scene;
-            cg::view::App app(o);
+            cg::view::Options slide = common;
+            slide.scenePath = demo.scene;
+            slide.caption = "slide " + demo.slides + ": " + demo.caption + "   (PageDown: next, PageUp: previous)";
+            slide.panels.insert(slide.panels.end(), demo.panels.begin(), demo.panels.end());
+            if (demo.affine) slide.affine = true;
+            if (!demo.path.empty()) slide.path = demo.path;
+            // Exporting the slides: each one's screenshot in the folder, then the next,
+            // the list once through from --demo-start.
+            if (exporting) {
+                slide.screenshot = (std::filesystem::path(o.screenshot) /
+                                    (std::filesystem::path(demo.scene).stem().string() + ".png")).string();
+            }
+            cg::view::App app(slide);
             const int status = app.run();
+            if (exporting) {
+                if (status != 0 || index + 1 == count) return status;
+                ++index;
+                continue;
+            }
             if (app.demoStep() == 0) return status;
             index = cg::view::stepDemo(index, app.demoStep(), count);
         }

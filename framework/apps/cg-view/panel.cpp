@@ -312,6 +312,14 @@ bool App::tableCombo(SceneMaterial& material) {
 // Assignment 4's panels are windows of their own over the views: they need more room
 // than the panel's column.
 void App::drawAssignment4() {
+    // The windows of the lecture's other views, reopened here once closed.
+    ImGui::TextUnformatted("views:");
+    ImGui::SameLine();
+    ImGui::Checkbox("3D lobe", &lobe3d_.open);
+    ImGui::SameLine();
+    ImGui::Checkbox("Mach-band profile", &profile_.open);
+    // Slide 59's perspective distortion: the rasterizer's interpolation (A toggles it).
+    if (ImGui::Checkbox("affine interpolation (software path, A)", &affine_) && affine_) path_ = RenderPath::Software;
     ImGui::TextUnformatted("assignment 4:");
     ImGui::SameLine();
     ImGui::Checkbox("plane of incidence", &poi_.open);

@@ -41,7 +41,14 @@ std::unique_ptr<FrameRenderer> Implementation::makeRenderer(RenderPath path) {
     settings.path = path;
     settings.shaders = shaders_;
     settings.pipeline.threads = threads_;
+    settings.pipeline.interpolation = affine_ ? raster::Interpolation::Affine : raster::Interpolation::Perspective;
     return std::make_unique<FrameRenderer>(course(), settings);
+}
+
+void Implementation::setAffine(bool affine) {
+    if (affine == affine_) return;
+    affine_ = affine;
+    software_.reset();
 }
 
 std::string Implementation::draw(RenderPath path, const Scene& scene, RenderTarget& target, int width, int height) {

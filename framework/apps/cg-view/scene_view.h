@@ -40,6 +40,11 @@ public:
     // path the student shaders'), as cg-render lists them.
     std::vector<TodoHit> todos(RenderPath path) const;
 
+    // The software path's interpolation: affine in screen space (slide 59's perspective
+    // distortion) or perspective-correct, as graded. A change makes a fresh rasterizer.
+    void setAffine(bool affine);
+    bool affine() const { return affine_; }
+
 private:
     std::unique_ptr<FrameRenderer> makeRenderer(RenderPath path);
     std::string drawGl(const Scene& scene, RenderTarget& target, int width, int height);
@@ -48,6 +53,7 @@ private:
     ModuleInfo module_;
     gl::ShaderSearch shaders_;
     int threads_;
+    bool affine_ = false;
     std::unique_ptr<CourseModule> course_;
     std::unique_ptr<FrameRenderer> software_;
     std::unique_ptr<FrameRenderer> gl_;

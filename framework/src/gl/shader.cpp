@@ -10,6 +10,7 @@
 #include <regex>
 #include <sstream>
 #include <system_error>
+#include <time.h>
 
 namespace cg::gl {
 
@@ -468,7 +469,32 @@ std::string linkMessage(const std::string& log, const ShaderSource& vertex, cons
 
 }  // namespace
 
+namespace {
+
+CompileTime gCompileTime;
+
+double clockSeconds(clockid_t clock) {
+    timespec t{};
+    clock_gettime(clock, &t);
+    return static_cast<double>(t.tv_sec) + static_cast<double>(t.tv_nsec) * 1e-9;
+}
+
+// Adds the time from its construction to its end (a throw included) to gCompileTime.
+struct CompileTimer {
+    double wall = clockSeconds(CLOCK_MONOTONIC), cpu = clockSeconds(CLOCK_PROCESS_CPUTIME_ID);
+    ~CompileTimer() {
+        gCompileTime.wallSeconds += clockSeconds(CLOCK_MONOTONIC) - wall;
+        gCompileTime.cpuSeconds += clockSeconds(CLOCK_PROCESS_CPUTIME_ID) - cpu;
+        ++gCompileTime.programs;
+    }
+};
+
+}  // namespace
+
+CompileTime compileTimeSoFar() { return gCompileTime; }
+
 unsigned compileProgram(const ShaderSource& vertex, const ShaderSource& fragment) {
+    const CompileTimer timer;
     const GLuint vs = compileStage(GL_VERTEX_SHADER, vertex);
     GLuint fsh = 0;
     try {

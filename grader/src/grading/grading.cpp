@@ -13,11 +13,13 @@
 #include <chrono>
 #include <csignal>
 #include <cmath>
+#include <cstdlib>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <mutex>
 #include <set>
+#include <time.h>
 
 namespace cg::grader {
 
@@ -45,7 +47,39 @@ SandboxPolicy sandboxPolicy(const GradeOptions& options, const std::vector<const
 
 namespace {
 
+// bench/test_cost.sh's labels for what a test runs.
+const char* timingKind(const RubricTest& test) {
+    switch (test.kind) {
+        case TestKind::Numeric: return test.language == "glsl" ? "glsl numeric" : "numeric";
+        case TestKind::Property: return test.language == "glsl" ? "glsl property" : "property";
+        case TestKind::Image: return test.path == "software" ? "image software" : "image gl";
+        case TestKind::Fit: return "fit";
+    }
+    return "?";
+}
+
+double threadCpuSeconds() {
+    timespec t{};
+    clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+    return static_cast<double>(t.tv_sec) + static_cast<double>(t.tv_nsec) * 1e-9;
+}
+
+// One line per test in CG_GRADE_TIMINGS's file (worker/client.h).
+void writeTestTiming(const RubricTest& test, double started, double ended, double cpu) {
+    static std::mutex mutex;
+    const nlohmann::json line = {{"id", test.id},          {"kind", timingKind(test)}, {"started", started},
+                                 {"ended", ended},         {"parent_cpu", cpu},        {"runs", takeTestTiming()}};
+    std::lock_guard<std::mutex> lock(mutex);
+    std::ofstream(std::getenv("CG_GRADE_TIMINGS"), std::ios::app) << line.dump() << "\n";
+}
+
 TestResult gradeOne(const RubricTest& test, const GradeOptions& options) {
+    const bool timed = testTimingEnabled();
+    timespec monotonic{};
+    clock_gettime(CLOCK_MONOTONIC, &monotonic);
+    const double timedStart = static_cast<double>(monotonic.tv_sec) + static_cast<double>(monotonic.tv_nsec) * 1e-9;
+    const double cpuStart = timed ? threadCpuSeconds() : 0.0;
+    if (timed) beginTestTiming();
     TestResult result;
     result.id = test.id;
     result.name = test.name;
@@ -74,6 +108,12 @@ TestResult gradeOne(const RubricTest& test, const GradeOptions& options) {
     }
     result.score = result.status == Status::Passed ? test.points : 0.0;
     result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    if (timed) {
+        clock_gettime(CLOCK_MONOTONIC, &monotonic);
+        writeTestTiming(test, timedStart,
+                        static_cast<double>(monotonic.tv_sec) + static_cast<double>(monotonic.tv_nsec) * 1e-9,
+                        threadCpuSeconds() - cpuStart);
+    }
     return result;
 }
 

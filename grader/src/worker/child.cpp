@@ -15,8 +15,10 @@
 #include <sys/prctl.h>
 #include <sys/resource.h>
 #include <sys/stat.h>
+#include <sys/mman.h>
 #include <sys/syscall.h>
 #include <sys/wait.h>
+#include <time.h>
 #include <unistd.h>
 
 extern char** environ;
@@ -26,6 +28,13 @@ namespace cg::grader {
 namespace {
 
 using Clock = std::chrono::steady_clock;
+
+// Async-signal-safe (clock_gettime), so the child may read it between fork and exec.
+double clockSeconds(clockid_t clock) {
+    timespec t{};
+    clock_gettime(clock, &t);
+    return static_cast<double>(t.tv_sec) + static_cast<double>(t.tv_nsec) * 1e-9;
+}
 
 void setLimit(int resource, rlim_t value) {
     struct rlimit limit{value, value};
@@ -40,8 +49,10 @@ void say(const char* message) {
 }
 
 // In the child between fork and exec: only async-signal-safe calls.
+// `execAt`: a page shared with the parent, where the time right before execve goes (the
+// sandbox's set-up ends there), or null.
 [[noreturn]] void execChild(const ChildSpec& spec, char* const* argv, char* const* envp, int in, int out,
-                            int result, const char* processGroup) {
+                            int result, const char* processGroup, volatile double* execAt) {
     // A stop request that comes before the exec must end this copy of the parent, not
     // run the parent's own handler for it.
     signal(SIGTERM, SIG_DFL);
@@ -101,6 +112,7 @@ void say(const char* message) {
             _exit(126);
         }
     }
+    if (execAt) *execAt = clockSeconds(CLOCK_MONOTONIC);
     execve(argv[0], argv, envp);
     say("cg-grade: cannot start the test worker\n");
     _exit(127);
@@ -224,6 +236,8 @@ double treeCpuSeconds(pid_t root) {
 
 ChildResult runChild(const ChildSpec& spec) {
     ChildResult r;
+    r.timing.started = clockSeconds(CLOCK_MONOTONIC);
+    const double cpuAtStart = clockSeconds(CLOCK_THREAD_CPUTIME_ID);
     int inPipe[2], outPipe[2], resultPipe[2];
     if (pipe2(inPipe, O_CLOEXEC) != 0) {
         r.spawnError = std::strerror(errno);
@@ -265,6 +279,21 @@ ChildResult runChild(const ChildSpec& spec) {
     // The child's own process wall, where the sandbox makes one per child (a cgroup).
     const std::string processGroup =
         spec.sandbox ? spec.sandbox->makeProcessGroup(spec.limits.processes) : std::string();
+    // The child writes when its exec starts here (a shared page outlives the exec in the
+    // parent; with namespaces the worker is a grandchild, which inherits it too).
+    void* page = mmap(nullptr, sizeof(double), PROT_READ | PROT_WRITE, MAP_SHARED | MAP_ANONYMOUS, -1, 0);
+    volatile double* execAt = page == MAP_FAILED ? nullptr : static_cast<volatile double*>(page);
+    if (execAt) *execAt = 0.0;
+    auto recordTiming = [&] {
+        r.timing.ended = clockSeconds(CLOCK_MONOTONIC);
+        r.timing.parentCpu = clockSeconds(CLOCK_THREAD_CPUTIME_ID) - cpuAtStart;
+        if (execAt) {
+            r.timing.exec = *execAt;
+            munmap(page, sizeof(double));
+        }
+    };
+    r.timing.forked = clockSeconds(CLOCK_MONOTONIC);
+    r.timing.spawnCpu = clockSeconds(CLOCK_THREAD_CPUTIME_ID) - cpuAtStart;
     const auto start = Clock::now();
     // A fork that fails for want of a process slot (EAGAIN: the machine is full, perhaps
     // of another grading's fork bomb) is tried again for a while: it is not the test's.
@@ -278,11 +307,12 @@ ChildResult runChild(const ChildSpec& spec) {
         r.spawnError = std::string("fork: ") + std::strerror(errno);
         for (int fd : {inPipe[0], inPipe[1], outPipe[0], outPipe[1], resultPipe[0], resultPipe[1]}) close(fd);
         if (spec.sandbox) spec.sandbox->removeProcessGroup(processGroup);
+        recordTiming();
         return r;
     }
     if (pid == 0) {
         execChild(spec, argv.data(), envp.data(), inPipe[0], outputFd >= 0 ? outputFd : outPipe[1],
-                  outputFd >= 0 ? -1 : resultPipe[1], processGroup.empty() ? nullptr : processGroup.c_str());
+                  outputFd >= 0 ? -1 : resultPipe[1], processGroup.empty() ? nullptr : processGroup.c_str(), execAt);
     }
     setpgid(pid, pid);  // also here, so that kill(-pid) works whoever runs first
     close(inPipe[0]);
@@ -398,6 +428,7 @@ ChildResult runChild(const ChildSpec& spec) {
         }
         if (wait4(pid, &status, WNOHANG, &usage) == pid) exited = true;
     }
+    r.timing.reaped = clockSeconds(CLOCK_MONOTONIC);
     // Stopped by our SIGTERM, or killed after it: that is the limit, whatever the exit
     // status says.
     kill(-pid, SIGKILL);  // the child's group: whatever it forked goes with it
@@ -434,6 +465,7 @@ ChildResult runChild(const ChildSpec& spec) {
         }
     }
     r.seconds = std::chrono::duration<double>(Clock::now() - start).count();
+    recordTiming();
     if (stop == Stop::Cpu) {
         r.outcome = ChildResult::Outcome::CpuLimit;
     } else if (stop == Stop::Wall) {

@@ -39,6 +39,19 @@ struct ChildSpec {
     const Sandbox* sandbox = nullptr;      // the walls around it (sandbox.h), or none
 };
 
+// Where a child's wall time went, on the monotonic clock (CLOCK_MONOTONIC, seconds; the
+// worker's own stage marks use it too, worker/protocol.h). For the bench that measures a
+// test's fixed cost (bench/test_cost.sh); nothing is graded on it.
+struct ChildTiming {
+    double started = 0.0;    // runChild called
+    double forked = 0.0;     // right before fork(): pipes, environment, process group made
+    double exec = 0.0;       // in the child, right before execve: the sandbox is up (0: unknown)
+    double reaped = 0.0;     // the child's exit seen
+    double ended = 0.0;      // its pipes drained, runChild returning
+    double spawnCpu = 0.0;   // CPU seconds of the calling thread up to the fork
+    double parentCpu = 0.0;  // ... and in all of runChild (spawn, polls, reads)
+};
+
 struct ChildResult {
     // TimedOut: the wall-clock limit; CpuLimit: the CPU-time limit.
     enum class Outcome { Exited, Signaled, TimedOut, CpuLimit, SpawnFailed };
@@ -53,6 +66,7 @@ struct ChildResult {
     double cpuSeconds = 0.0;  // CPU time of the whole tree, as last measured
     bool cpuLimited = false;  // whether a CPU-time limit applied (then the wall clock is a backstop)
     std::string spawnError;
+    ChildTiming timing;
 
     // "crashed: SIGSEGV (segmentation fault)", "used more than its 10 s of CPU time",
     // "exited with status 3". `limitSeconds`: the limit that applied to the outcome.

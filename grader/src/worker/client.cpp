@@ -27,7 +27,35 @@ constexpr bool kAddressSanitizer = false;
 #else
 constexpr bool kAddressSanitizer = false;
 #endif
+
+thread_local nlohmann::json tRuns = nlohmann::json::array();
+
+// One worker run's times (client.h): the parent's, then the worker's own, as sent.
+void recordRun(const WorkerRun& run) {
+    const ChildTiming& t = run.child.timing;
+    nlohmann::json entry = {{"started", t.started},   {"forked", t.forked},         {"exec", t.exec},
+                            {"reaped", t.reaped},     {"ended", t.ended},           {"spawn_cpu", t.spawnCpu}, {"parent_cpu", t.parentCpu},
+                            {"child_cpu", run.child.cpuSeconds}};
+    const nlohmann::json& header = run.response.header;
+    if (header.is_object() && header.contains("timing") && header["timing"].is_object()) {
+        entry["worker"] = header["timing"];
+    }
+    tRuns.push_back(std::move(entry));
+}
 }  // namespace
+
+bool testTimingEnabled() {
+    static const bool enabled = std::getenv("CG_GRADE_TIMINGS") != nullptr;
+    return enabled;
+}
+
+void beginTestTiming() { tRuns = nlohmann::json::array(); }
+
+nlohmann::json takeTestTiming() {
+    nlohmann::json runs = nlohmann::json::array();
+    runs.swap(tRuns);
+    return runs;
+}
 
 double timeLimit(const RubricTest& test, const GradeOptions& options) {
     // AddressSanitizer makes the worker about 2 to 3 times slower: its limits grow to match.
@@ -92,6 +120,7 @@ WorkerRun runWorker(nlohmann::json request, std::string&& payload, const RubricT
         ::usleep(static_cast<useconds_t>(200000) << attempt);  // 0.2 s, 0.4 s, ... 6.2 s in all
     }
     run.response = decodeResponse(run.child.result);
+    if (testTimingEnabled()) recordRun(run);
     return run;
 }
 

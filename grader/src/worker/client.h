@@ -83,6 +83,15 @@ void markNotImplemented(const Response& response, const RubricTest& test, TestRe
 // Where the worker finds the shaders of the module under test: the one search list
 // (cg::gl::ShaderSearch) as the request carries it.
 nlohmann::json shaderConfig(const GradeOptions& options);
+// Where each test's time goes, for bench/test_cost.sh: with CG_GRADE_TIMINGS=FILE in its
+// environment, cg-grade appends to FILE one JSON line per test graded (grading.cpp): its
+// wall and CPU time, and per worker run the parent's spawn, the sandbox's set-up, the
+// worker's stage marks and its exit (ChildTiming, the "timing" of worker/protocol.h).
+// Nothing is graded on them. Per thread: a test is graded on one thread of the pool.
+bool testTimingEnabled();
+void beginTestTiming();
+nlohmann::json takeTestTiming();  // the runs since beginTestTiming, as a JSON array
+
 // What the submission printed, as valid UTF-8, cut to kMaxOutputBytes (text.h) with a
 // note of how much more it printed.
 std::string trimmedOutput(const ChildResult& child);

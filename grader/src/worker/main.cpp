@@ -7,6 +7,7 @@
 #include "cg/course.h"
 #include "cg/fit.h"
 #include "cg/gl/context.h"
+#include "cg/gl/shader.h"
 #include "cg/render.h"
 #include "cg/scene.h"
 #include "kinds/kinds.h"
@@ -19,6 +20,7 @@
 #include <cstdio>
 #include <cstring>
 #include <fcntl.h>
+#include <time.h>
 #include <ucontext.h>
 #include <unistd.h>
 
@@ -102,7 +104,30 @@ void installHandlers() {
     }
 }
 
-void respond(const nlohmann::json& header, const std::string& payload = "") {
+// Where a test's time goes (protocol.h, "timing"): the monotonic clock, which cg-grade
+// reads too, and this process's CPU time (all its threads), at each stage's end. For
+// the bench alone (bench/test_cost.sh); the grading never reads them.
+double clockSeconds(clockid_t clock) {
+    timespec t{};
+    clock_gettime(clock, &t);
+    return static_cast<double>(t.tv_sec) + static_cast<double>(t.tv_nsec) * 1e-9;
+}
+
+nlohmann::json& timeline() {
+    static nlohmann::json marks = nlohmann::json::array();
+    return marks;
+}
+
+void mark(const char* what) {
+    timeline().push_back({what, clockSeconds(CLOCK_MONOTONIC), clockSeconds(CLOCK_PROCESS_CPUTIME_ID)});
+}
+
+void respond(const nlohmann::json& answer, const std::string& payload = "") {
+    mark("responding");
+    nlohmann::json header = answer;
+    const cg::gl::CompileTime compile = cg::gl::compileTimeSoFar();
+    header["timing"] = {{"marks", timeline()},
+                        {"shader_compile", {compile.wallSeconds, compile.cpuSeconds, compile.programs}}};
     const std::string bytes = cg::grader::encodeResponse(header, payload);
     size_t done = 0;
     while (done < bytes.size()) {
@@ -152,6 +177,7 @@ int runNumeric(const nlohmann::json& request, const std::vector<float>& payload,
             respond({{"status", "skipped"}, {"message", std::string("no headless GL on this machine: ") + e.what()}});
             return 0;
         }
+        mark("context created");
         const cg::gl::ShaderLibrary library(request.at("shaders").get<cg::gl::ShaderSearch>());
         for (size_t b = 0; b < jobs.size(); ++b) {
             gBatch = static_cast<std::sig_atomic_t>(b);
@@ -192,7 +218,12 @@ int runNumeric(const nlohmann::json& request, const std::vector<float>& payload,
     return 0;
 }
 
-void setStage(const char* stage) { gStage = stage; }
+// Each stage's start is the previous one's end: "loading the scene", "creating the GL
+// context", "rendering" or "rendering (software)".
+void setStage(const char* stage) {
+    mark(stage);
+    gStage = stage;
+}
 
 // A scene rendered on the path the request names, sent back as raw floats with the
 // CG_TODOs the run reached.
@@ -204,7 +235,7 @@ int runImage(const nlohmann::json& request, const cg::CourseModule& module) {
         settings.backend = cg::gl::parseBackend(request.value("backend", "auto"));
         settings.shaders = request.at("shaders").get<cg::gl::ShaderSearch>();
     }
-    gStage = "loading the scene";
+    setStage("loading the scene");
     const cg::Scene scene = cg::loadScene(request.at("scene").get<std::string>());
     cg::RenderResult result;
     try {
@@ -262,6 +293,7 @@ int runFit(const nlohmann::json& request, const cg::CourseModule& module) {
 }  // namespace
 
 int main() {
+    mark("main");
     installHandlers();
     // The request: a JSON line, then binary inputs of the size it announces, read
     // straight into their buffer.
@@ -283,8 +315,10 @@ int main() {
         // Student code gets no stdin.
         const int devnull = open("/dev/null", O_RDONLY);
         if (devnull >= 0) dup2(devnull, 0);
+        mark("request read");
         gStage = "loading the course module";
         const cg::CourseModule module = cg::CourseModule::load(request.at("module").get<std::string>());
+        mark("module loaded");
         const std::string kind = request.at("kind").get<std::string>();
         if (kind == "numeric") return runNumeric(request, payload, module);
         if (kind == "image") return runImage(request, module);

@@ -7,6 +7,10 @@
 // fitted to the built-in table of kinds/fit_test.cpp with the module's fitResidual; the
 // header carries outcome, message, initial and params (7 each), rms_residual,
 // initial_rms_residual, iterations, evaluations, cells, per_theta; no payload).
+// Every header also carries "timing" (for bench/test_cost.sh alone, never graded):
+// "marks", [stage, monotonic s, process CPU s] at main, the request read, the module
+// loaded, each render stage or the GL context created, and "responding"; and
+// "shader_compile", [wall s, CPU s, programs] spent in cg::gl::compileProgram.
 // The parent reads it as untrusted data: a response cut short, malformed or of the
 // wrong size is the submission's failure, never the grader's.
 #include <nlohmann/json.hpp>

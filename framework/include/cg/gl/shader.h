@@ -116,4 +116,14 @@ private:
 // the mapped log. Returns the GL program name.
 unsigned compileProgram(const ShaderSource& vertex, const ShaderSource& fragment);
 
+// Time spent in compileProgram by this process so far: wall and process CPU seconds,
+// and the programs compiled (the grader's worker reports it as a test's shader-compile
+// share; llvmpipe generates the machine code later, at the first draw).
+struct CompileTime {
+    double wallSeconds = 0.0;
+    double cpuSeconds = 0.0;
+    int programs = 0;
+};
+CompileTime compileTimeSoFar();
+
 }  // namespace cg::gl

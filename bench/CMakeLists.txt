@@ -78,4 +78,20 @@ if(BUILD_TESTING)
     add_test(NAME "bench view_frame_time.sh runs (quick)"
              COMMAND "${CMAKE_SOURCE_DIR}/bench/view_frame_time.sh" "${CMAKE_BINARY_DIR}" --quick)
   endif()
+  # Issue 15's benches, on a few tests (a GL image among them) and one round: the per-test
+  # fixed cost, the solutions' full grading (beside 1 busy loop per core, briefly) and a
+  # class of 2 made-up submissions with this build's programs.
+  if(CG_HAVE_SOLUTIONS)
+    add_test(NAME "bench test_cost.sh runs (quick)"
+             COMMAND "${CMAKE_SOURCE_DIR}/bench/test_cost.sh" "${CMAKE_BINARY_DIR}" --rounds 1
+                     --only "A1T1.reflection.random,A3.materials.gl")
+    add_test(NAME "bench grade_solutions.sh runs (quick)"
+             COMMAND "${CMAKE_SOURCE_DIR}/bench/grade_solutions.sh" "${CMAKE_BINARY_DIR}" --rounds 1 --load 1
+                     --only "A1T1.reflection.random")
+    add_test(NAME "bench class_batch.sh runs (quick)"
+             COMMAND "${CMAKE_SOURCE_DIR}/bench/class_batch.sh" 2 --build "${CMAKE_BINARY_DIR}" -j 2
+                     --only "A1T1.reflection.random")
+    set_tests_properties("bench class_batch.sh runs (quick)" PROPERTIES
+                         ENVIRONMENT "CG_BENCH_DIR=${CMAKE_BINARY_DIR}/class-bench-quick")
+  endif()
 endif()

@@ -7,12 +7,17 @@
 #include "test_support.h"
 
 #include <catch2/catch.hpp>
+#include <sys/stat.h>
+#include <sys/wait.h>
 #include <unistd.h>
+#include <csignal>
+#include <cstdint>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <regex>
 #include <set>
+#include <vector>
 
 using Catch::Matchers::Contains;
 using Catch::Matchers::StartsWith;
@@ -354,4 +359,144 @@ TEST_CASE("grade-class.sh grades one job per submission, and one that does not c
         CHECK(m[1] == m[2]);
     }
     CHECK(fs::exists(out + "/alice/index.html"));
+}
+
+namespace {
+
+// grade-class.sh's progress lines, "[k/n] student ...", in the order printed.
+struct Progress {
+    int k, n;
+    std::string student, line;
+};
+std::vector<Progress> progressLines(const std::string& output) {
+    std::vector<Progress> lines;
+    const std::regex line(R"((^|\n)\[([0-9]+)/([0-9]+)\] ([^ ]+) [^\n]*)");
+    for (auto it = std::sregex_iterator(output.begin(), output.end(), line); it != std::sregex_iterator(); ++it) {
+        lines.push_back({std::stoi((*it)[2]), std::stoi((*it)[3]), (*it)[4], (*it)[0]});
+    }
+    return lines;
+}
+
+// Counted 1..n in order, n the number to grade, each naming one of `students` once,
+// with an ETA on all but the last.
+void checkProgress(const std::vector<Progress>& lines, const std::set<std::string>& students) {
+    REQUIRE(lines.size() == students.size());
+    std::set<std::string> seen;
+    for (size_t i = 0; i < lines.size(); ++i) {
+        INFO(lines[i].line);
+        CHECK(lines[i].k == int(i) + 1);
+        CHECK(lines[i].n == int(students.size()));
+        CHECK(students.count(lines[i].student) == 1);
+        CHECK(seen.insert(lines[i].student).second);
+        CHECK_THAT(lines[i].line, Contains("); elapsed "));
+        CHECK((lines[i].line.find(", ETA ") != std::string::npos) == (i + 1 < lines.size()));
+    }
+}
+
+struct Stamp {
+    ino_t inode;
+    std::int64_t mtime;
+    bool operator==(const Stamp& o) const { return inode == o.inode && mtime == o.mtime; }
+};
+Stamp stampOf(const std::string& path) {
+    struct stat st {};
+    REQUIRE(stat(path.c_str(), &st) == 0);
+    return {st.st_ino, std::int64_t(st.st_mtim.tv_sec) * 1000000000 + st.st_mtim.tv_nsec};
+}
+
+}  // namespace
+
+TEST_CASE("grade-class.sh prints a line per student, resumes after SIGTERM without regrading the finished, "
+          "regrades a changed submission, and --fresh regrades all",
+          "[staff][class][slow]") {
+    // Names of their own: the other class test stages its students in the same build's class/.
+    const std::string subs = freshDir("staff-class-resume/submissions");
+    copySolutionFiles(subs + "/dana");
+    fs::create_directories(subs + "/erin");  // the stubs
+    copySolutionFiles(subs + "/finn");
+    const std::string out = freshDir("staff-class-resume/out");
+    const std::string log = freshDir("staff-class-resume/log") + "/first.log";
+    const std::string command = "CG_CLASS_BUILD=" + cg::test::shellQuote(CG_TEST_BINARY_DIR) + " CG_CLASS_PREBUILT=1 " +
+                                source("scripts/grade-class.sh") + " " + subs + " " + out + " -j 1 --only A1T2";
+    const std::vector<std::string> students = {"dana", "erin", "finn"};
+    auto finished = [&] {
+        std::set<std::string> done;
+        for (const std::string& s : students) {
+            if (fs::exists(out + "/" + s + "/.inputs.sha256")) done.insert(s);
+        }
+        return done;
+    };
+
+    // 1. The first run, stopped by SIGTERM once its first student has a finished report.
+    const pid_t pid = fork();
+    REQUIRE(pid >= 0);
+    if (pid == 0) {
+        execl("/bin/bash", "bash", "-c", ("exec env " + command + " >" + cg::test::shellQuote(log) + " 2>&1").c_str(),
+              static_cast<char*>(nullptr));
+        _exit(127);
+    }
+    int status = 0;
+    bool exited = false;
+    while (finished().empty()) {
+        if (waitpid(pid, &status, WNOHANG) == pid) {
+            exited = true;
+            break;
+        }
+        usleep(20000);
+    }
+    if (!exited) {
+        kill(pid, SIGTERM);
+        REQUIRE(waitpid(pid, &status, 0) == pid);
+    }
+    const std::string first = cg::test::readText(log);
+    INFO(first);
+    REQUIRE_FALSE(exited);  // it ran to the end before any report was finished: a script error
+    CHECK(WIFEXITED(status));
+    CHECK(WEXITSTATUS(status) == 143);
+    CHECK_THAT(first, Contains("interrupted") && Contains("run the same command again"));
+    CHECK_FALSE(fs::exists(out + "/.tmp"));  // nothing half done left behind
+    const std::set<std::string> done = finished();
+    REQUIRE(done.size() < students.size());  // -j 1: the next student was still being graded
+    REQUIRE(done.count("dana") == 1);        // in the order of their folders
+    const Stamp dana = stampOf(out + "/dana/results.json");
+    const Stamp danaDir = stampOf(out + "/dana");
+
+    // 2. The same command again: only the others are graded, dana's report untouched.
+    std::set<std::string> rest;
+    for (const std::string& s : students) {
+        if (!done.count(s)) rest.insert(s);
+    }
+    cg::test::CommandResult r = cg::test::run(command);
+    INFO(r.output);
+    REQUIRE(r.exitCode == 0);
+    CHECK_THAT(r.output, Contains("resuming: " + std::to_string(done.size()) + " of 3 already graded (unchanged), " +
+                                  std::to_string(rest.size()) + " to grade"));
+    checkProgress(progressLines(r.output), rest);
+    CHECK(stampOf(out + "/dana/results.json") == dana);
+    CHECK(stampOf(out + "/dana") == danaDir);
+    CHECK(finished().size() == students.size());
+    const std::string csv = cg::test::readText(out + "/scores.csv");
+    // The solutions full marks, the stubs none, whoever graded them.
+    CHECK(std::regex_match(csv, std::regex("student,score,max_score,tests_passed,status\n"
+                                           "dana,([0-9.]+),\\1,([0-9]+)/\\2,graded\n"
+                                           "erin,0,\\1,0/\\2,graded\n"
+                                           "finn,\\1,\\1,\\2/\\2,graded\n")));
+
+    // 3. A changed submission is graded again, and only it.
+    std::ofstream(subs + "/finn/a1_vectors/vectors.cpp", std::ios::app) << "\n// handed in again\n";
+    r = cg::test::run(command);
+    INFO(r.output);
+    REQUIRE(r.exitCode == 0);
+    CHECK_THAT(r.output, Contains("resuming: 2 of 3 already graded (unchanged), 1 to grade"));
+    checkProgress(progressLines(r.output), {"finn"});
+    CHECK(stampOf(out + "/dana/results.json") == dana);
+
+    // 4. --fresh grades everyone again.
+    r = cg::test::run(command + " --fresh");
+    INFO(r.output);
+    REQUIRE(r.exitCode == 0);
+    CHECK_THAT(r.output, !Contains("resuming"));
+    checkProgress(progressLines(r.output), {"dana", "erin", "finn"});
+    CHECK_FALSE(stampOf(out + "/dana/results.json") == dana);
+    CHECK(cg::test::readText(out + "/scores.csv") == csv);
 }

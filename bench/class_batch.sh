@@ -9,6 +9,7 @@
 #   bench/class_batch.sh 20 -j 2                  20 submissions, 2 at a time
 #   bench/class_batch.sh 20 --build build/dev     the programs of that build (no build here)
 #   bench/class_batch.sh 20 --build B --before A  A's programs, then B's, the same class
+#   bench/class_batch.sh 20 --resume              then the same command again, nothing changed
 #
 # Without --build, the grader is built once (Release) in CG_BENCH_DIR/build, outside the
 # time. The other arguments go to grade-class.sh.
@@ -22,15 +23,17 @@ repo="$(cd "$(dirname "$0")/.." && pwd)"
 work="${CG_BENCH_DIR:-$repo/build/class-bench}"
 build=""
 before=""
+resume=""
 args=()
 while [[ $# -gt 0 ]]; do
   case "$1" in
     --build) build="$(cd "$2" && pwd)"; shift 2 ;;
     --before) before="$(cd "$2" && pwd)"; shift 2 ;;
+    --resume) resume=1; shift ;;
     *) args+=("$1"); shift ;;
   esac
 done
-rm -rf "$work/submissions" "$work"/out*
+rm -rf "$work/submissions" "$work"/out* "$work"/*-resume
 mkdir -p "$work/submissions"
 
 python3 - "$repo" "$work/submissions" "$n" <<'PY'
@@ -90,6 +93,13 @@ grade_class() {  # grade_class SIDE BUILD
 }
 [[ -n "$before" ]] && grade_class before "$before"
 grade_class after "$build"
+if [[ -n "$resume" ]]; then
+  # What a resume costs when nothing changed: every student staged and hashed, none graded.
+  start="$(date +%s.%N)"
+  CG_CLASS_PREBUILT=1 CG_CLASS_BUILD="$build" "$repo/scripts/grade-class.sh" "$work/submissions" "$work/out-after" \
+    ${args[@]+"${args[@]}"} >"$work/log-resume"
+  python3 -c "import sys, time; print(f'{time.time() - float(sys.argv[1]):.3f}')" "$start" >"$work/seconds-resume"
+fi
 
 python3 - "$work" "$(nproc)" "$(cut -d' ' -f1-3 /proc/loadavg)" ${before:+before} after <<'PY'
 import csv, os, re, statistics, sys
@@ -118,4 +128,9 @@ for side in sides:
         by.setdefault(r["status"], []).append(float(r["score"]))
     for status, scores in sorted(by.items()):
         print(f"    {status:14s} {len(scores):3d} submissions, scores {min(scores):g} to {max(scores):g}")
+if os.path.exists(os.path.join(work, "seconds-resume")):
+    log = open(os.path.join(work, "log-resume")).read()
+    line = re.search(r"resuming: [^\n]*", log)
+    print(f"  resume, nothing changed: {float(open(os.path.join(work, 'seconds-resume')).read()):.1f} s "
+          f"({line.group(0) if line else 'no resuming line: ' + log.strip().splitlines()[-1]})")
 PY

@@ -16,9 +16,6 @@ namespace {
 using namespace cg::test::viewer;
 using cg::test::sourcePath;
 
-float maxOf(const std::vector<float>& v) { return *std::max_element(v.begin(), v.end()); }
-float minOf(const std::vector<float>& v) { return *std::min_element(v.begin(), v.end()); }
-
 bool canView() {
     if (!haveXvfb() || !haveHeadlessGl()) return false;
     if (!std::filesystem::exists(cg::test::program("cg-view"))) {

@@ -9,6 +9,7 @@
 #include "cg/image.h"
 #include "cg/runtime_config.h"
 #include "test_support.h"
+#include "viewer_support.h"
 
 #include <algorithm>
 #include <catch2/catch.hpp>
@@ -163,7 +164,7 @@ TEST_CASE("3D lobe window: --panel lobe3d draws the lobe beside the panel under 
     };
     auto shot = [&](const std::string& extra, const std::string& png) {
         const cg::test::CommandResult r = cg::test::run(
-            "xvfb-run -a -s \"-screen 0 1600x1000x24\" '" + cg::test::program("cg-view") + "' '" + scene +
+            cg::test::viewer::xvfb() + "'" + cg::test::program("cg-view") + "' '" + scene +
             "' --impl solution --frames 5 " + extra + " --screenshot '" + png + "'");
         INFO(r.output);
         REQUIRE(r.exitCode == 0);

@@ -12,6 +12,7 @@
 #include "cg/runtime_config.h"
 #include "cg/scene.h"
 #include "test_support.h"
+#include "viewer_support.h"
 
 #include <catch2/catch.hpp>
 #include <filesystem>
@@ -216,7 +217,7 @@ for sym in [0xff56, 0xff56, 0xff55, 0xff55, 0xff55, 0xff1b]:  # PageDown, PageUp
                                              "viewer=$!\nsleep 2\npython3 " + dir + "/keys.py\nsleep 3\n"
                                              "kill $viewer 2>/dev/null && echo 'cg-view still running'\nwait $viewer\n");
     const cg::test::CommandResult r =
-        cg::test::run("timeout 90 xvfb-run -a -s \"-screen 0 1280x800x24\" bash " + dir + "/run.sh 2>&1");
+        cg::test::run("timeout 90 " + cg::test::viewer::xvfb("1280x800x24") + "bash " + dir + "/run.sh 2>&1");
     INFO(r.output);
     const std::string out = cg::test::readText(dir + "/out.txt");
     INFO(out);

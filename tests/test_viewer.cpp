@@ -124,7 +124,7 @@ TEST_CASE("cg-view hot reload: a broken save keeps the last good shader, a fixed
     // In the background, its pid in a file: the test edits the shader while it runs and
     // stops it with SIGTERM, which cg-view answers by finishing the frame and exiting 0.
     const std::string script = dir + "/run.sh";
-    cg::test::writeText(script, "#!/bin/sh\n" + std::string(xvfb()) + "sh -c 'echo $$ > " + pid + "; exec " +
+    cg::test::writeText(script, "#!/bin/sh\n" + xvfb() + "sh -c 'echo $$ > " + pid + "; exec " +
                                     program("cg-view") + " " + sourcePath("meshes/scenes/a3_bunny.json") +
                                     " --impl " + implementation() + " --shader-dir " + shaders +
                                     " --size 320x240 --frames 100000' > " + log + " 2>&1\necho $? > " + rc + "\n");
@@ -518,7 +518,7 @@ TEST_CASE("compare models: --match and --right refused where they mean nothing, 
 // not a float target and a present pass; the picture is the same to a rounding step of
 // the 8-bit encoding. --orbit-demo turns the camera every frame, and --print-frame-time
 // names each stage (bench/view_frame_time.sh reads that line; its figures are not tested).
-TEST_CASE("cg-view draws the GL path into the window as through a float target; frame stages printed", "[viewer]") {
+TEST_CASE("cg-view draws the GL path into the window as through a float target, and prints its frame stages", "[viewer]") {
     if (!haveXvfb()) return;
     const std::string dir = cg::test::tempDir("viewer_direct");
     const std::string bunny = quoted(sourcePath("meshes/scenes/a3_bunny.json")) + " --impl " + implementation() +
@@ -527,7 +527,7 @@ TEST_CASE("cg-view draws the GL path into the window as through a float target; 
     INFO(direct.output);
     REQUIRE(direct.exitCode == 0);
     const cg::test::CommandResult floatTarget =
-        run("CG_VIEW_FLOAT_TARGET=1 " + std::string(xvfb()) + quoted(program("cg-view")) + " " + bunny +
+        run("CG_VIEW_FLOAT_TARGET=1 " + xvfb() + quoted(program("cg-view")) + " " + bunny +
             " --orbit-demo 5 --screenshot " + quoted(dir + "/float.png"));
     INFO(floatTarget.output);
     REQUIRE(floatTarget.exitCode == 0);
@@ -610,7 +610,7 @@ key(0xff1b)  # Escape: the window closes
                                              "viewer=$!\npython3 clicks.py\nsleep 1\n"
                                              "kill $viewer 2>/dev/null && echo 'cg-view still running'\nwait $viewer\n");
     const cg::test::CommandResult r =
-        run("timeout 300 xvfb-run -a -s \"-screen 0 1280x720x24\" bash " + quoted(dir + "/run.sh"));
+        run("timeout 300 " + xvfb("1280x720x24") + "bash " + quoted(dir + "/run.sh"));
     const std::string out = cg::test::readText(dir + "/out.txt");
     INFO(r.output << out);
     CHECK(r.output.find("still running") == std::string::npos);

@@ -8,10 +8,16 @@
 
 #include <catch2/catch.hpp>
 #include <string>
+#include <unistd.h>
 
 namespace cg::test::viewer {
 
-inline const char* xvfb() { return "xvfb-run -a -s \"-screen 0 1600x1000x24\" "; }
+// xvfb-run -a looks for a free display from -n upwards, and two test processes started at
+// once both find the same one (the loser's windows then fail with "Failed to open display"
+// or, worse, land on the other's server): each process starts its search elsewhere.
+inline std::string xvfb(const char* screen = "1600x1000x24") {
+    return "xvfb-run -a -n " + std::to_string(100 + (::getpid() % 400) * 4) + " -s \"-screen 0 " + screen + "\" ";
+}
 
 inline bool haveXvfb() {
     static const bool found = run("command -v xvfb-run").exitCode == 0;

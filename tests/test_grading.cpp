@@ -133,8 +133,17 @@ TEST_CASE("only the tests asked for are graded", "[grading]") {
 }
 
 TEST_CASE("results.json has the fields Gradescope reads, and a copy goes where asked", "[grading]") {
-    const Graded g = grade("solution", "fields");
+    // One test or two of each kind (numeric C++ and GLSL, property, image on both paths, a
+    // hidden one, fit): each kind writes its own entries. The whole rubric is graded by
+    // "the solutions score full marks".
+    const Graded g = grade("solution", "fields",
+                           "--only A1T1,A1G1,A2T1.lambert.nonnegative,A3.torus,A4T2.fit.blinn_phong");
     REQUIRE(g.exitCode == 0);
+    for (const char* id : {"A1T1.reflection.random", "A1G1.lit_sphere.gl", "A2T1.lambert.nonnegative", "A3.torus.gl",
+                           "A3.torus.software", "A4T2.fit.blinn_phong"}) {
+        INFO(id);
+        CHECK(g.byId.count(id) == 1);
+    }
     for (const char* key : {"score", "execution_time", "output", "tests"}) CHECK(g.results.contains(key));
     for (const auto& t : g.results["tests"]) {
         for (const char* key : {"name", "score", "max_score", "status", "output", "visibility"}) {

@@ -25,7 +25,9 @@
 # a grader error) is graded again. Ctrl-C or SIGTERM stops every job and keeps the
 # finished students; the same command resumes.
 #
-# Each job grades with one test at a time (cg-grade -j 1), so N jobs use N cores.
+# Each job grades with one test at a time (cg-grade -j 1), so N jobs use N cores: its
+# build and its grading run one after the other, each one process (llvmpipe's threads
+# aside), and the summary's CPU line says how many cores the jobs kept busy.
 # Each submission is compiled by cg-build-submission in its own cage (it reads only its
 # own staged files, the contract's headers and the system's toolchain, under a CPU, wall
 # and memory limit): no submission can #include a classmate's files or the grader's, and

@@ -1,7 +1,7 @@
 // The course staff's workflow: bless, the student release, the Gradescope bundle in
 // Gradescope's directory layout, the GitHub Classroom workflow, and grading a class.
 // The release and bundle tests build the project again from scratch (as a clean clone
-// and Gradescope's image would); they and the class test (a batch of cage builds) are
+// and Gradescope's image would); they and the class tests (batches of cage builds) are
 // the slow ones, tagged [slow] (tests/cmake/staff.cmake).
 #include "grade_support.h"
 #include "test_support.h"

@@ -15,8 +15,11 @@ namespace cg::test::viewer {
 // xvfb-run -a looks for a free display from -n upwards, and two test processes started at
 // once both find the same one (the loser's windows then fail with "Failed to open display"
 // or, worse, land on the other's server): each process starts its search elsewhere.
+// -noreset: by default Xvfb resets itself when its last client leaves, and a window opened
+// during the reset fails to connect; cg-view --demo opens one window per slide, in turn.
 inline std::string xvfb(const char* screen = "1600x1000x24") {
-    return "xvfb-run -a -n " + std::to_string(100 + (::getpid() % 400) * 4) + " -s \"-screen 0 " + screen + "\" ";
+    return "xvfb-run -a -n " + std::to_string(100 + (::getpid() % 400) * 4) + " -s \"-screen 0 " + screen +
+           " -noreset\" ";
 }
 
 inline bool haveXvfb() {

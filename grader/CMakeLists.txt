@@ -39,6 +39,7 @@ add_library(cg_grader STATIC
   src/reports/junit.cpp
   src/common/text.cpp
   src/submission/stage.cpp
+  src/submission/pch.cpp
 )
 target_include_directories(cg_grader PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/src")
 target_link_libraries(cg_grader PUBLIC cg Threads::Threads)
@@ -60,6 +61,32 @@ add_executable(cg-build-submission src/submission/build_main.cpp)
 target_link_libraries(cg-build-submission PRIVATE cg_grader CLI11::CLI11)
 cg_warnings(cg-build-submission)
 add_dependencies(cg-build-submission ${CG_CAGE_GLUE})
+
+# The headers the stubs' and solutions' student files begin with, precompiled once per
+# build for the cage's compiles (src/submission/pch.h): building cg-build-submission
+# makes them. Remade when the compiler's flags (cg-config.json), a stub, a solution or a
+# contract header changes; cg-build-submission also checks them against the system's
+# headers before each use, and compiles without them where they are out of date.
+add_executable(cg-cage-pch src/submission/pch_main.cpp)
+target_link_libraries(cg-cage-pch PRIVATE cg_grader CLI11::CLI11)
+cg_warnings(cg-cage-pch)
+set(_cg_pch_inputs "${CMAKE_BINARY_DIR}/cg-config.json")
+file(GLOB _cg_contract_headers CONFIGURE_DEPENDS "${CMAKE_SOURCE_DIR}/assignments/include/cg/*.h")
+list(APPEND _cg_pch_inputs ${_cg_contract_headers})
+foreach(_file IN LISTS CG_STUDENT_CPP)
+  foreach(_tree assignments solutions)
+    if(EXISTS "${CMAKE_SOURCE_DIR}/${_tree}/${_file}")
+      list(APPEND _cg_pch_inputs "${CMAKE_SOURCE_DIR}/${_tree}/${_file}")
+    endif()
+  endforeach()
+endforeach()
+add_custom_command(OUTPUT "${CMAKE_BINARY_DIR}/cage-pch/manifest.json"
+  COMMAND cg-cage-pch --out "${CMAKE_BINARY_DIR}/cage-pch"
+  DEPENDS cg-cage-pch ${_cg_pch_inputs}
+  COMMENT "cg: precompiling the contract's headers for the compiler's cage"
+  VERBATIM)
+add_custom_target(cg_cage_pch DEPENDS "${CMAKE_BINARY_DIR}/cage-pch/manifest.json")
+add_dependencies(cg-build-submission cg_cage_pch)
 
 # The HTML report (grader/src/reports/html_report.cpp), in its own file.
 include("${CMAKE_CURRENT_SOURCE_DIR}/html_report.cmake" OPTIONAL)

@@ -5,6 +5,7 @@
 // of tests/hostile/compile/attacks.json, each its own test case; a correct submission
 // built in the cage grades as the solution does.
 #include "grade_support.h"
+#include "submission/pch.h"
 #include "test_support.h"
 
 #include <catch2/catch.hpp>
@@ -193,6 +194,12 @@ TEST_CASE("a compile error is reported in the student's own paths", "[cage]") {
     CHECK_THAT(errors, Contains("a2_brdf/brdf.cpp:"));
     CHECK_THAT(errors, Contains("undeclared_name"));
     CHECK_THAT(errors, !Contains(root));
+    // The same words as from a compile without the precompiled headers (pch.h): a
+    // failed compile with them is run again without.
+    CHECK_THAT(errors, !Contains("cage-pch"));
+    const Built plain = buildCaged(root + "/bob", root + "/plain", "--no-pch");
+    CHECK(plain.exitCode == 1);
+    CHECK(errors == cg::test::readText(root + "/plain/compile-errors.txt"));
 }
 
 TEST_CASE("the cage will not clear a folder it did not make", "[cage]") {
@@ -203,4 +210,131 @@ TEST_CASE("the cage will not clear a folder it did not make", "[cage]") {
     CHECK(b.exitCode == 2);
     CHECK_THAT(b.output, Contains("is not a folder this program made"));
     CHECK(cg::test::readText(root + "/precious/keep.txt") == "staff notes");
+}
+
+// The precompiled headers of the cage's compiles (grader/src/submission/pch.h): a file
+// takes one only where the compiler's state after it is the same as without it.
+TEST_CASE("a file's leading #include lines are read as the compiler reads them, and stop at anything else",
+          "[cage][pch]") {
+    using cg::grader::leadingIncludes;
+    using V = std::vector<std::string>;
+    CHECK(leadingIncludes(cg::test::readText(cg::test::sourcePath("assignments/a1_vectors/vectors.cpp"))) ==
+          V{"\"cg/vectors.h\"", "\"cg/todo.h\"", "<glm/glm.hpp>"});
+    CHECK(leadingIncludes("// a\n\n/* b\n   c */\n#include \"cg/brdf.h\"  // d\r\n#  include <cmath>\nint x;\n"
+                          "#include <vector>\n") == V{"\"cg/brdf.h\"", "<cmath>"});
+    // A macro, a pragma or code before a header ends the prefix there.
+    CHECK(leadingIncludes("#include \"cg/brdf.h\"\n#define GLM_FORCE_SWIZZLE\n#include <glm/glm.hpp>\n") ==
+          V{"\"cg/brdf.h\""});
+    CHECK(leadingIncludes("#pragma GCC optimize(\"fast-math\")\n#include <glm/glm.hpp>\n").empty());
+    CHECK(leadingIncludes("static int n; /* x */\n#include <glm/glm.hpp>\n").empty());
+    // A splice (even inside a comment, which it would end early) or a trigraph stops it.
+    CHECK(leadingIncludes("#include <cmath>\n// a \\\n#include <vector>\n") == V{"<cmath>"});
+    CHECK(leadingIncludes("#include <cmath>\n/* a *\\\n/ int x;\n#include <vector>\n") == V{"<cmath>"});
+    CHECK(leadingIncludes("#include <cmath>\n// ?\?/\n#include <vector>\n") == V{"<cmath>"});
+    // Code after a comment on its line, a header name the compiler reads by rules of its
+    // own, an include by macro, a byte-order mark: the prefix ends.
+    CHECK(leadingIncludes("#include <cmath>\n/* a */ int x;\n#include <vector>\n") == V{"<cmath>"});
+    CHECK(leadingIncludes("#include <a/*b.h>\n#include <vector>\n").empty());
+    CHECK(leadingIncludes("#include \"cg/brdf.h\" int x;\n").empty());
+    CHECK(leadingIncludes("#define H <cmath>\n#include H\n").empty());
+    CHECK(leadingIncludes("\xEF\xBB\xBF#include <cmath>\n").empty());
+}
+
+namespace {
+
+// The submission's objects without their debug information (which names the folders
+// the headers were read from): the code and data the grading runs.
+std::string strippedObject(const std::string& object, const std::string& into) {
+    const cg::test::CommandResult r = cg::test::run("objcopy --strip-debug " + cg::test::shellQuote(object) + " " +
+                                                    cg::test::shellQuote(into));
+    INFO(r.output);
+    REQUIRE(r.exitCode == 0);
+    return cg::test::readText(into);
+}
+
+}  // namespace
+
+TEST_CASE("with the precompiled headers the solution and the stubs compile to the same objects as without",
+          "[cage][pch]") {
+    const std::string root = cg::test::tempDir("cage-pch-same");
+    makeSubmission(root + "/solution", true);
+    makeSubmission(root + "/stubs", false);
+    for (const char* who : {"solution", "stubs"}) {
+        INFO(who);
+        const std::string with = root + "/" + who + "-pch", without = root + "/" + who + "-plain";
+        const Built a = buildCaged(root + "/" + who, with, "--timings");
+        const Built b = buildCaged(root + "/" + who, without, "--no-pch --timings");
+        INFO(a.output << b.output);
+        REQUIRE(a.exitCode == 0);
+        REQUIRE(b.exitCode == 0);
+        // Every student file of the stubs and the solution has a precompiled prefix.
+        const nlohmann::json ta = nlohmann::json::parse(cg::test::readText(with + "/timings.json"));
+        const nlohmann::json tb = nlohmann::json::parse(cg::test::readText(without + "/timings.json"));
+        CHECK(ta["files_with_pch"] == ta["files"]);
+        CHECK(tb["files_with_pch"] == 0);
+        // GCC used them (-Winvalid-pch would say why not).
+        CHECK_THAT(a.output, !Contains("invalid-pch") && !Contains(".gch"));
+        int objects = 0;
+        for (const auto& entry : fs::directory_iterator(with + "/obj")) {
+            if (entry.path().extension() != ".o") continue;
+            ++objects;
+            const std::string name = entry.path().filename().string();
+            INFO(name);
+            CHECK(strippedObject(entry.path().string(), root + "/a.o") ==
+                  strippedObject(without + "/obj/" + name, root + "/b.o"));
+        }
+        CHECK(objects == ta["files"].get<int>());
+    }
+}
+
+TEST_CASE("precompiled headers that are out of date are not used", "[cage][pch]") {
+    const cg::RuntimeConfig config = cg::RuntimeConfig::loadFile(std::string(CG_TEST_BINARY_DIR) + "/cg-config.json");
+    const cg::grader::Toolchain toolchain = cg::grader::toolchainOf(config);
+    const std::string dir = std::string(CG_TEST_BINARY_DIR) + "/cage-pch";
+    const std::string contract = cg::test::sourcePath("assignments/include");
+    const cg::grader::PchSet current = cg::grader::PchSet::load(dir, toolchain, contract);
+    INFO(current.problem());
+    REQUIRE_FALSE(current.empty());
+    CHECK(current.match(cg::grader::leadingIncludes(
+              cg::test::readText(cg::test::sourcePath("assignments/a2_brdf/brdf.cpp")))) != nullptr);
+    CHECK(current.match({"<iostream>", "\"cg/brdf.h\""}) == nullptr);
+
+    // A contract header that differs from the one they were made from.
+    const std::string root = cg::test::tempDir("cage-pch-stale");
+    fs::create_directories(root + "/include/cg");
+    for (const auto& entry : fs::directory_iterator(contract + "/cg")) {
+        cg::test::writeText(root + "/include/cg/" + entry.path().filename().string(),
+                            cg::test::readText(entry.path().string()));
+    }
+    cg::test::writeText(root + "/include/cg/brdf.h",
+                        cg::test::readText(contract + "/cg/brdf.h") + "\nvoid cg_added();\n");
+    const cg::grader::PchSet changedHeader = cg::grader::PchSet::load(dir, toolchain, root + "/include");
+    CHECK(changedHeader.empty());
+    CHECK_THAT(changedHeader.problem(), Contains("contract headers changed"));
+
+    // Other flags, and a system header changed since (its size or time is not the one
+    // the manifest holds).
+    cg::grader::Toolchain other = toolchain;
+    other.flags.push_back("-ffast-math");
+    CHECK(cg::grader::PchSet::load(dir, other, contract).empty());
+    // The manifest and the contract headers are all that load() reads (not the .gch files).
+    const std::string copy = root + "/pch";
+    fs::create_directories(copy);
+    fs::copy(dir + "/include", copy + "/include", fs::copy_options::recursive);
+    fs::copy_file(dir + "/manifest.json", copy + "/manifest.json");
+    nlohmann::json manifest = nlohmann::json::parse(cg::test::readText(copy + "/manifest.json"));
+    REQUIRE(manifest["inputs"].size() > 10);
+    std::string changed;
+    for (auto& input : manifest["inputs"]) {
+        if (input["path"].get<std::string>().find("/glm/") != std::string::npos) {
+            input["mtime_ns"] = input["mtime_ns"].get<long long>() - 1;
+            changed = input["path"];
+            break;
+        }
+    }
+    REQUIRE_FALSE(changed.empty());
+    cg::test::writeText(copy + "/manifest.json", manifest.dump());
+    const cg::grader::PchSet changedSystem = cg::grader::PchSet::load(copy, toolchain, contract);
+    CHECK(changedSystem.empty());
+    CHECK_THAT(changedSystem.problem(), Contains(changed));
 }

@@ -14,7 +14,10 @@
 //      toolchain and headers and OUT/src only, and write OUT/obj only; no /proc, no
 //      devices but /dev/null, no network; nobody instead of root; a CPU time limit over
 //      the compiler and everything it starts, a wall-clock backstop, an address-space
-//      limit per process and a process count of its own.
+//      limit per process and a process count of its own. A file that begins with a
+//      stub's #include lines is compiled with those headers precompiled once per grader
+//      build (pch.h: the same objects, half the time); its compile error, if any, is
+//      reported from a compile without them, so the messages are those of before.
 // Nothing a submission names in an #include, __has_include or .incbin reaches the
 // grader's tree, another submission, /dev or /proc. A compile stopped by a limit is a
 // compile error with its reason, and costs only this submission.
@@ -29,6 +32,7 @@
 #include "cg/runtime_config.h"
 #include "worker/child.h"
 #include "worker/sandbox.h"
+#include "submission/pch.h"
 #include "submission/stage.h"
 
 #include <CLI/CLI.hpp>
@@ -38,33 +42,13 @@
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
+#include <sys/resource.h>
 #include <unistd.h>
 
 namespace fs = std::filesystem;
 using namespace cg::grader;
 
 namespace {
-
-struct Toolchain {
-    std::string cxx;
-    std::vector<std::string> flags;
-    std::vector<std::string> glueObjects;
-};
-
-Toolchain toolchainOf(const cg::RuntimeConfig& config) {
-    const nlohmann::json document = cg::json::parseFile(config.configPath);
-    if (!document.contains("cage")) {
-        throw cg::Error(config.configPath + ": has no \"cage\" entry; reconfigure the build (cmake -S . -B <build>)");
-    }
-    const nlohmann::json& cage = document["cage"];
-    Toolchain t;
-    t.cxx = cage.at("cxx").get<std::string>();
-    for (const auto& f : cage.at("flags")) {
-        if (!f.get<std::string>().empty()) t.flags.push_back(f.get<std::string>());
-    }
-    for (const auto& o : cage.at("glue_objects")) t.glueObjects.push_back(o.get<std::string>());
-    return t;
-}
 
 // The folders the compiler may read: the toolchain's and the system headers. Those
 // that exist, through any symbolic link (Debian's /lib is /usr/lib).
@@ -102,7 +86,21 @@ struct Step {
     bool ok = false;
     std::string output;  // the compiler's messages
     std::string stopped; // why a limit stopped it, or ""
+    // For --timings: wall and CPU seconds of the run (the compiler and all it started),
+    // and the part of the wall time spent putting the cage up in the child.
+    double seconds = 0.0, cpuSeconds = 0.0, cageSeconds = 0.0;
 };
+
+double childrenCpuSeconds() {
+    struct rusage usage {};
+    getrusage(RUSAGE_CHILDREN, &usage);
+    return static_cast<double>(usage.ru_utime.tv_sec + usage.ru_stime.tv_sec) +
+           static_cast<double>(usage.ru_utime.tv_usec + usage.ru_stime.tv_usec) * 1e-6;
+}
+
+double secondsSince(std::chrono::steady_clock::time_point start) {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
 
 // One compiler run in the cage, from `cwd` (OUT/src), writing into OUT/obj.
 Step runCaged(const std::vector<std::string>& argv, const std::string& cwd, const std::string& tmp,
@@ -126,8 +124,13 @@ Step runCaged(const std::vector<std::string>& argv, const std::string& cwd, cons
     // /proc/self/fd/1 would otherwise read the compiler's own output pipe and wait for
     // ever (Landlock does not guard pipes).
     spec.outputFile = tmp + "/compiler-messages.txt";
+    const auto start = std::chrono::steady_clock::now();
+    const double cpuBefore = childrenCpuSeconds();
     const ChildResult r = runChild(spec);
     Step step;
+    step.seconds = secondsSince(start);
+    step.cpuSeconds = childrenCpuSeconds() - cpuBefore;
+    if (r.timing.exec > 0.0) step.cageSeconds = r.timing.exec - r.timing.forked;
     step.output = r.output;
     if (r.outputBytes > r.output.size()) {
         step.output += "\n[... " + std::to_string(r.outputBytes - r.output.size()) + " more bytes of messages]\n";
@@ -188,7 +191,7 @@ int main(int argc, char** argv) {
     StageLimits stageLimits;
     double maxFileKiB = static_cast<double>(stageLimits.maxFileBytes) / 1024.0;
     double maxTotalKiB = static_cast<double>(stageLimits.maxTotalBytes) / 1024.0;
-    bool allowUncaged = false, quiet = false;
+    bool allowUncaged = false, quiet = false, noPch = false, timings = false;
     app.add_option("--submission", submission, "the submission, in the assignments/ layout")->required();
     app.add_option("--out", out, "the build's own folder (made anew): src/, obj/, module.json")->required();
     app.add_option("--name", name, "the module's name in reports");
@@ -201,6 +204,11 @@ int main(int argc, char** argv) {
     app.add_flag("--allow-uncaged", allowUncaged,
                  "build even where the kernel has no Landlock (the compiler could then read any file the user can)");
     app.add_flag("-q,--quiet", quiet, "print only errors");
+    app.add_flag("--no-pch", noPch,
+                 "compile every file without the precompiled headers of cg-cage-pch (the same code, slower)");
+    app.add_flag("--timings", timings,
+                 "write OUT/timings.json: staging, the cage's set-up, each compiler run (its command, wall and CPU "
+                 "seconds), the link");
     CLI11_PARSE(app, argc, argv);
     stageLimits.maxFileBytes = static_cast<size_t>(maxFileKiB * 1024.0);
     stageLimits.maxTotalBytes = static_cast<size_t>(maxTotalKiB * 1024.0);
@@ -232,6 +240,7 @@ int main(int argc, char** argv) {
         fs::create_directories(tmp);
         writeText(outDir / ".cg-build", "made by cg-build-submission; removed and made anew by each build\n");
 
+        const auto stageStart = std::chrono::steady_clock::now();
         std::vector<std::string> wanted = config.studentFiles();
         const StageReport staged = stageSubmission(submission, config.sourceDir + "/assignments",
                                                    config.sourceDir + "/assignments/include", wanted, src.string(),
@@ -240,6 +249,18 @@ int main(int argc, char** argv) {
         for (const auto& [rel, how] : staged.files) stageJson["files"][rel] = how;
         writeText(outDir / "stage.json", stageJson.dump(2) + "\n");
         for (const std::string& note : staged.notes) std::printf("cg-build-submission: %s\n", note.c_str());
+        nlohmann::json timing = {{"staging_s", secondsSince(stageStart)}, {"runs", nlohmann::json::array()}};
+
+        // The precompiled headers of this grader build (pch.h), checked against this
+        // submission's staged contract headers.
+        const auto cageStart = std::chrono::steady_clock::now();
+        PchSet pchs;
+        if (!noPch) {
+            pchs = PchSet::load(config.binaryDir + "/cage-pch", toolchain, (src / "include").string());
+            if (pchs.empty() && !quiet) {
+                std::printf("cg-build-submission: compiling without precompiled headers: %s\n", pchs.problem().c_str());
+            }
+        }
 
         SandboxPolicy policy;
         policy.systemDefaults = false;
@@ -247,6 +268,8 @@ int main(int argc, char** argv) {
         policy.executable.push_back("/usr/bin/env");
         policy.readable = {src.string(), "/etc/ld.so.cache", "/dev/null"};
         for (const std::string& o : toolchain.glueObjects) policy.readable.push_back(o);
+        // Only the grader's own headers and what it precompiled from them, never a submission's.
+        if (!pchs.empty()) policy.readable.push_back(pchs.dir());
         policy.writable = {obj.string(), tmp.string()};
         policy.readsText = "the toolchain, the system headers and its own staged files (no /proc, /dev or /etc)";
         policy.writesText = "only its object folder";
@@ -266,21 +289,57 @@ int main(int argc, char** argv) {
             }
         }
         if (!quiet) std::printf("cg-build-submission: cage: %s\n", sandbox.describe().c_str());
+        timing["cage_setup_s"] = secondsSince(cageStart);
+        auto record = [&](const std::string& what, const std::vector<std::string>& command, const Step& step) {
+            timing["runs"].push_back({{"what", what},
+                                      {"command", command},
+                                      {"ok", step.ok},
+                                      {"wall_s", step.seconds},
+                                      {"cpu_s", step.cpuSeconds},
+                                      {"cage_s", step.cageSeconds}});
+        };
 
         const auto start = std::chrono::steady_clock::now();
         std::string messages;
         std::string stopped;
         std::vector<std::string> objects;
         bool ok = true;
+        int withPch = 0, sources = 0;
         for (const auto& [rel, how] : staged.files) {
             if (fs::path(rel).extension() != ".cpp") continue;
+            ++sources;
             const std::string object = (obj / (fs::path(rel).stem().string() + ".o")).string();
             std::vector<std::string> command = {toolchain.cxx};
             command.insert(command.end(), toolchain.flags.begin(), toolchain.flags.end());
             // No -pipe: the compiler proper would write to a pipe of its own that an #include of
             // /proc/self/fd/1 could read and wait on for ever; temporary files go to OUT/tmp.
             command.insert(command.end(), {"-Iinclude", "-c", rel, "-o", object});
-            const Step step = runCaged(command, src.string(), tmp.string(), &sandbox, limits);
+            const PchPrefix* prefix = nullptr;
+            if (!pchs.empty()) {
+                std::ifstream in(src / rel, std::ios::binary);
+                prefix = pchs.match(leadingIncludes(std::string(std::istreambuf_iterator<char>(in), {})));
+            }
+            Step step;
+            if (prefix) {
+                std::vector<std::string> pchCommand = command;
+                // -Winvalid-pch: a .gch that GCC will not use (then it reads the prefix
+                // header's text, the same headers) says so in the build log.
+                pchCommand.insert(pchCommand.begin() + 1 + static_cast<long>(toolchain.flags.size()),
+                                  {"-Winvalid-pch", "-include", prefix->header});
+                step = runCaged(pchCommand, src.string(), tmp.string(), &sandbox, limits);
+                record("compile " + rel + " (precompiled headers)", pchCommand, step);
+                // A compile error is reported from a compile without it, so that its
+                // messages are those of before; a limit would stop that one too.
+                if (!step.ok && step.stopped.empty()) {
+                    prefix = nullptr;
+                } else {
+                    ++withPch;
+                }
+            }
+            if (!prefix) {
+                step = runCaged(command, src.string(), tmp.string(), &sandbox, limits);
+                record("compile " + rel, command, step);
+            }
             messages += step.output;
             if (!step.stopped.empty()) stopped += (stopped.empty() ? "" : "\n") + rel + ": " + step.stopped;
             ok = ok && step.ok;
@@ -292,11 +351,23 @@ int main(int argc, char** argv) {
             command.insert(command.end(), objects.begin(), objects.end());
             command.insert(command.end(), toolchain.glueObjects.begin(), toolchain.glueObjects.end());
             const Step step = runCaged(command, src.string(), tmp.string(), &sandbox, limits);
+            record("link", command, step);
             messages += step.output;
             if (!step.stopped.empty()) stopped += (stopped.empty() ? "" : "\n") + std::string("linking: ") + step.stopped;
             ok = step.ok;
         }
-        const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+        const double seconds = secondsSince(start);
+        if (timings) {
+            timing["compile_and_link_s"] = seconds;
+            timing["files_with_pch"] = withPch;
+            timing["files"] = sources;
+            if (!pchs.empty()) timing["pch_dir"] = pchs.dir();
+            writeText(outDir / "timings.json", timing.dump(2) + "\n");
+        }
+        if (!quiet && !pchs.empty()) {
+            std::printf("cg-build-submission: %d of %d files compiled with the precompiled headers of %s\n", withPch,
+                        sources, pchs.dir().c_str());
+        }
         if (!ok) {
             std::string text = stopped.empty() ? messages : stopped + "\n\n" + messages;
             writeText(outDir / "compile-errors.txt", text);

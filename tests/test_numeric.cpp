@@ -6,10 +6,14 @@
 #include "rubric/rubric.h"
 #include "test_support.h"
 
+#include <algorithm>
 #include <catch2/catch.hpp>
 #include <cmath>
+#include <cstring>
+#include <filesystem>
 #include <glm/glm.hpp>
 #include <limits>
+#include <nlohmann/json.hpp>
 
 using Catch::Matchers::Contains;
 using namespace cg::grader;
@@ -179,6 +183,96 @@ TEST_CASE("references round-trip every float exactly", "[numeric]") {
     CHECK_THAT(describeChange(ref, changed), Contains("1 of 300 values changed"));
     CHECK_THROWS_WITH(readNumericReference(path, findProbe("halfway")), Contains("is for reflection, not halfway"));
     CHECK_THROWS_WITH(readNumericReference(path + ".none", probe), Contains("cg-grade bless"));
+}
+
+namespace {
+
+// Bit for bit: -0 against 0 and every NaN count too.
+bool sameFloats(const std::vector<float>& a, const std::vector<float>& b) {
+    return a.size() == b.size() && (a.empty() || std::memcmp(a.data(), b.data(), a.size() * sizeof(float)) == 0);
+}
+
+bool sameReference(const NumericReference& a, const NumericReference& b) {
+    return a.function == b.function && sameFloats(a.inputs, b.inputs) && a.labels == b.labels &&
+           sameFloats(a.expected, b.expected) && sameFloats(a.lobeInputs, b.lobeInputs) && a.lobeLabels == b.lobeLabels &&
+           sameFloats(a.lobeExpected, b.lobeExpected);
+}
+
+// What readNumericReference does with `text`, and what the checked walk alone does:
+// the same reference or the same error message; `scanned`: whether the one-pass scanner
+// reads it (or leaves it to the checked walk).
+void readsAsChecked(const std::string& text, const Probe& probe, bool scanned) {
+    CHECK(scanNumericReference(text, probe).has_value() == scanned);
+    static int n = 0;
+    const std::string path = cg::test::tempDir("numeric-scan") + "/r" + std::to_string(n++) + ".json";
+    cg::test::writeText(path, text);
+    std::string fastError, checkedError;
+    NumericReference fast, checked;
+    try {
+        fast = readNumericReference(path, probe);
+    } catch (const cg::Error& e) {
+        fastError = e.what();
+    }
+    try {
+        checked = readNumericReferenceChecked(path, probe);
+    } catch (const cg::Error& e) {
+        checkedError = e.what();
+    }
+    INFO(text.substr(0, 300));
+    CHECK(fastError == checkedError);
+    CHECK(sameReference(fast, checked));
+}
+
+}  // namespace
+
+TEST_CASE("numeric references: the one-pass scanner reads what the checked walk reads", "[numeric]") {
+    // Every stored reference, bit for bit.
+    int files = 0;
+    for (const auto& entry : std::filesystem::directory_iterator(cg::test::sourcePath("grader/references"))) {
+        if (entry.path().extension() != ".json" || entry.path().string().find(".suspects.") != std::string::npos) continue;
+        const nlohmann::json doc = nlohmann::json::parse(cg::test::readText(entry.path().string()));
+        if (!doc.contains("cases")) continue;
+        const Probe& probe = findProbe(doc.at("function").get<std::string>());
+        INFO(entry.path().string());
+        const std::string text = cg::test::readText(entry.path().string());
+        // Only a label with non-ASCII text is left to the checked walk.
+        const bool ascii = std::all_of(text.begin(), text.end(), [](char c) { return static_cast<unsigned char>(c) < 0x80; });
+        CHECK(scanNumericReference(text, probe).has_value() == ascii);
+        CHECK(sameReference(readNumericReference(entry.path().string(), probe),
+                            readNumericReferenceChecked(entry.path().string(), probe)));
+        ++files;
+    }
+    CHECK(files > 50);
+
+    // Hand-made files: numbers as nlohmann reads them (integers, -0, exponents, the
+    // shortest and the longest decimals), escapes, other keys, and what is malformed.
+    const Probe& probe = findProbe("reflection");  // 6 in, 3 out
+    auto file = [](const std::string& cases, const std::string& extra = "") {
+        return "{\"function\": \"reflection\", " + extra + "\"cases\": [" + cases + "]}";
+    };
+    const std::string ok = R"({"in":[1,-0,0.5,2e-3,-1.5E+2,3.4028234663852886e38],"out":[0.1,0.2,0.30000000000000004]})";
+    const std::vector<std::string> scanned = {
+             file(ok), file(ok + "," + ok), file(ok, "\"made_by\": \"x\", \"other\": [1, {\"a\": null}, true, false],"),
+             file(R"({"label":"a \"b\" \\ \/ \n\t","in":[1,2,3,4,5,6],"out":[7,8,9],"x":{}})"),
+             file(R"({"in":[18446744073709551615,18446744073709551616,-9223372036854775808,-9223372036854775809,1e-46,4.9e-324],"out":[1,2,3]})"),
+             file(ok, "\"lobe\": [" + ok + "],"), file(ok, "\"lobe\": [],"),
+             " \n\t" + file(ok) + " \r\n"};
+    // Each of these the scanner leaves to the checked walk.
+    const std::vector<std::string> left = {
+             file(R"({"label":"\u00e9","in":[1,2,3,4,5,6],"out":[7,8,9]})"),
+             file(R"({"label":"é","in":[1,2,3,4,5,6],"out":[7,8,9]})"),
+             "\xEF\xBB\xBF" + file(ok),
+             file(""), file(ok + ","), file(R"({"in":[1,2,3,4,5],"out":[7,8,9]})"),
+             file(R"({"in":[1,2,3,4,5,6,7],"out":[7,8,9]})"), file(R"({"in":[1,2,3,4,5,6]})"),
+             file(R"({"in":[1,2,3,4,5,"6"],"out":[7,8,9]})"), file(R"({"in":[1,2,3,4,5,1e999],"out":[7,8,9]})"),
+             file(R"({"in":[1,2,3,4,5,01],"out":[7,8,9]})"), file(R"({"in":[1,2,3,4,5,.5],"out":[7,8,9]})"),
+             file(R"({"in":[1,2,3,4,5,6],"out":[7,8,9],"in":[1,2,3,4,5,6]})"),
+             file(R"({"in":[1,2,3,4,5,6],"out":[7,8,9],"label":3})"),
+             file(ok, "\"function\": \"halfway\","), file(ok, "\"lobe\": {},"),
+             "{\"cases\": [" + ok + "]}", "{\"function\": \"halfway\", \"cases\": [" + ok + "]}",
+             file(ok).substr(0, 40), file(ok) + "x", "[]", ""};
+    for (const std::string& text : scanned) readsAsChecked(text, probe, true);
+    for (const std::string& text : left) readsAsChecked(text, probe, false);
 }
 
 TEST_CASE("each random generator is seeded and reproducible", "[numeric]") {

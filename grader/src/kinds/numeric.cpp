@@ -3,10 +3,14 @@
 #include "cg/error.h"
 #include "cg/json_util.h"
 
+#include <charconv>
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <fstream>
 #include <limits>
+#include <memory>
+#include <utility>
 
 namespace cg::grader {
 
@@ -96,7 +100,237 @@ const Suspect* likelyCause(const Probe& probe, const NumericReference& reference
 
 }  // namespace
 
+namespace {
+
+// The reference as bless writes it, read in one pass: nlohmann's parse and the checked
+// walk of json::Node (a key path string for every number) were nearly all of the 7 ms
+// a numeric test cost the parent. The scanner accepts JSON (RFC 8259) of the expected shape only and
+// gives up on anything else, non-ASCII text and \u escapes included; the checked path then
+// reads the file again and says what is wrong with it, in the words it always did. Its
+// numbers are what nlohmann makes of them: integers through a 64-bit integer, the rest
+// correctly rounded to double (std::from_chars, as strtod), then each to float.
+class ReferenceScanner {
+public:
+    ReferenceScanner(const char* begin, const char* end, const Probe& probe)
+        : p_(begin), end_(end), in_(static_cast<size_t>(probe.inputWidth())),
+          out_(static_cast<size_t>(probe.outputWidth)) {}
+
+    bool document(NumericReference& r) {
+        bool function = false, cases = false, lobe = false;
+        if (!object([&](const std::string& key) {
+                if (key == "function") return !std::exchange(function, true) && string(&r.function);
+                if (key == "cases") return !std::exchange(cases, true) && list(r.inputs, r.expected, r.labels);
+                if (key == "lobe") return !std::exchange(lobe, true) && list(r.lobeInputs, r.lobeExpected, r.lobeLabels);
+                return skipValue(0);
+            })) {
+            return false;
+        }
+        space();
+        return p_ == end_ && function && cases && !r.labels.empty();
+    }
+
+private:
+    void space() {
+        while (p_ != end_ && (*p_ == ' ' || *p_ == '\n' || *p_ == '\r' || *p_ == '\t')) ++p_;
+    }
+    bool take(char c) {
+        space();
+        if (p_ == end_ || *p_ != c) return false;
+        ++p_;
+        return true;
+    }
+    // An object, each member's value read by `member(key)`.
+    template <class Member>
+    bool object(Member&& member) {
+        if (!take('{')) return false;
+        if (take('}')) return true;
+        do {
+            std::string key;
+            space();
+            if (!string(&key) || !take(':') || !member(key)) return false;
+        } while (take(','));
+        return take('}');
+    }
+
+    // A string of printable ASCII with the short escapes; `out` may be null.
+    bool string(std::string* out) {
+        space();
+        if (p_ == end_ || *p_ != '"') return false;
+        ++p_;
+        while (p_ != end_) {
+            const unsigned char c = static_cast<unsigned char>(*p_++);
+            if (c == '"') return true;
+            if (c < 0x20 || c >= 0x80) return false;
+            char value = static_cast<char>(c);
+            if (c == '\\') {
+                if (p_ == end_) return false;
+                switch (*p_++) {
+                    case '"': value = '"'; break;
+                    case '\\': value = '\\'; break;
+                    case '/': value = '/'; break;
+                    case 'b': value = '\b'; break;
+                    case 'f': value = '\f'; break;
+                    case 'n': value = '\n'; break;
+                    case 'r': value = '\r'; break;
+                    case 't': value = '\t'; break;
+                    default: return false;  // \u and invalid escapes: the checked path's
+                }
+            }
+            if (out) out->push_back(value);
+        }
+        return false;
+    }
+
+    // A JSON number (RFC 8259 section 6), finite.
+    bool number(double* out) {
+        space();
+        const char* start = p_;
+        const char* q = p_;
+        if (q != end_ && *q == '-') ++q;
+        if (q == end_ || *q < '0' || *q > '9') return false;
+        if (*q == '0') {
+            ++q;
+        } else {
+            while (q != end_ && *q >= '0' && *q <= '9') ++q;
+        }
+        bool integer = true;
+        if (q != end_ && *q == '.') {
+            integer = false;
+            ++q;
+            if (q == end_ || *q < '0' || *q > '9') return false;
+            while (q != end_ && *q >= '0' && *q <= '9') ++q;
+        }
+        if (q != end_ && (*q == 'e' || *q == 'E')) {
+            integer = false;
+            ++q;
+            if (q != end_ && (*q == '+' || *q == '-')) ++q;
+            if (q == end_ || *q < '0' || *q > '9') return false;
+            while (q != end_ && *q >= '0' && *q <= '9') ++q;
+        }
+        p_ = q;
+        double value = 0.0;
+        if (integer) {
+            // nlohmann keeps an integer that fits 64 bits as one (so "-0" is 0).
+            if (*start == '-') {
+                std::int64_t i = 0;
+                if (std::from_chars(start, q, i).ec == std::errc()) value = static_cast<double>(i);
+                else integer = false;
+            } else {
+                std::uint64_t u = 0;
+                if (std::from_chars(start, q, u).ec == std::errc()) value = static_cast<double>(u);
+                else integer = false;
+            }
+        }
+        if (!integer) {
+            const std::from_chars_result parsed = std::from_chars(start, q, value);
+            if (parsed.ec != std::errc() || parsed.ptr != q) return false;
+        }
+        if (!std::isfinite(value)) return false;
+        *out = value;
+        return true;
+    }
+
+    // An array of exactly `count` numbers, appended to `values` as floats.
+    bool numbers(size_t count, std::vector<float>& values) {
+        if (!take('[')) return false;
+        size_t n = 0;
+        if (!take(']')) {
+            do {
+                double v = 0.0;
+                if (++n > count || !number(&v)) return false;
+                values.push_back(static_cast<float>(v));
+            } while (take(','));
+            if (!take(']')) return false;
+        }
+        return n == count;
+    }
+
+    bool list(std::vector<float>& inputs, std::vector<float>& expected, std::vector<std::string>& labels) {
+        if (!take('[')) return false;
+        if (take(']')) return true;
+        do {
+            bool in = false, out = false, label = false;
+            std::string text;
+            if (!object([&](const std::string& key) {
+                    if (key == "in") return !std::exchange(in, true) && numbers(in_, inputs);
+                    if (key == "out") return !std::exchange(out, true) && numbers(out_, expected);
+                    if (key == "label") return !std::exchange(label, true) && string(&text);
+                    return skipValue(0);
+                }) ||
+                !in || !out) {
+                return false;
+            }
+            labels.push_back(std::move(text));
+        } while (take(','));
+        return take(']');
+    }
+
+    bool literal(const char* word) {
+        const size_t n = std::strlen(word);
+        if (static_cast<size_t>(end_ - p_) < n || std::memcmp(p_, word, n) != 0) return false;
+        p_ += n;
+        return true;
+    }
+
+    bool skipValue(int depth) {
+        if (depth > 32) return false;
+        space();
+        if (p_ == end_) return false;
+        switch (*p_) {
+            case '"': return string(nullptr);
+            case '{': return object([&](const std::string&) { return skipValue(depth + 1); });
+            case '[': {
+                ++p_;
+                if (take(']')) return true;
+                do {
+                    if (!skipValue(depth + 1)) return false;
+                } while (take(','));
+                return take(']');
+            }
+            case 't': return literal("true");
+            case 'f': return literal("false");
+            case 'n': return literal("null");
+            default: {
+                double v = 0.0;
+                return number(&v);
+            }
+        }
+    }
+
+    const char* p_;
+    const char* end_;
+    size_t in_, out_;
+};
+
+// The file's bytes; false when it cannot be read to its end.
+bool readBytes(const std::string& path, std::string& text) {
+    std::unique_ptr<std::FILE, int (*)(std::FILE*)> file(std::fopen(path.c_str(), "rb"), &std::fclose);
+    if (!file) return false;
+    char buffer[1 << 16];
+    size_t got = 0;
+    while ((got = std::fread(buffer, 1, sizeof buffer, file.get())) > 0) text.append(buffer, got);
+    return !std::ferror(file.get());
+}
+
+}  // namespace
+
+std::optional<NumericReference> scanNumericReference(const std::string& text, const Probe& probe) {
+    NumericReference r;
+    if (!ReferenceScanner(text.data(), text.data() + text.size(), probe).document(r) || r.function != probe.function) {
+        return std::nullopt;
+    }
+    return r;
+}
+
 NumericReference readNumericReference(const std::string& path, const Probe& probe) {
+    std::string text;
+    if (readBytes(path, text)) {
+        if (std::optional<NumericReference> r = scanNumericReference(text, probe)) return std::move(*r);
+    }
+    return readNumericReferenceChecked(path, probe);
+}
+
+NumericReference readNumericReferenceChecked(const std::string& path, const Probe& probe) {
     std::ifstream probeFile(path);
     if (!probeFile) {
         throw Error("no reference " + displayPath(path) + " for " + probe.function +

@@ -6,6 +6,7 @@
 #include "grading/result.h"
 #include "rubric/rubric.h"
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -25,6 +26,13 @@ struct NumericReference {
 
 // Throws cg::Error naming the file and saying to run `cg-grade bless`.
 NumericReference readNumericReference(const std::string& path, const Probe& probe);
+// The reference in `text` when it is laid out as bless writes it (plain ASCII JSON of
+// the expected shape), read in one pass; nothing otherwise, for the checked walk to say why.
+std::optional<NumericReference> scanNumericReference(const std::string& text, const Probe& probe);
+// The same through json::Node's checked walk alone: what readNumericReference falls back
+// to when its one-pass scanner meets anything but bless's plain layout, and what its
+// tests hold the scanner to.
+NumericReference readNumericReferenceChecked(const std::string& path, const Probe& probe);
 void writeNumericReference(const std::string& path, const NumericReference& reference, const Probe& probe);
 // "" when equal; otherwise what changed, for bless's report.
 std::string describeChange(const NumericReference& before, const NumericReference& after);

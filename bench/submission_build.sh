@@ -7,14 +7,15 @@
 #
 #   bench/submission_build.sh [BUILD] [--runs N]
 #   bench/submission_build.sh BUILD --before OLD     OLD's cg-build-submission, then BUILD's
-#   bench/submission_build.sh BUILD --same [--grade N]
+#   bench/submission_build.sh BUILD --same [--grade N] [--bugs N]
 #
-# --same checks instead that the precompiled headers change nothing: the solution, the
-# stubs and every seeded bug of tests/mutants are built with them and with --no-pch, and
-# their objects compared (without their debug information, which names the folders the
-# headers were read from); the solution, the stubs and the first N (default 3) seeded
-# bugs are also graded both ways with BUILD's cg-grade and their results.json compared
-# (all but the times, and with each side's module folder, which GLSL messages name, as OUT/).
+# --same checks instead that the precompiled headers and the stubs' objects change
+# nothing: the solution, the stubs and every seeded bug of tests/mutants (--bugs: the
+# first N) are built with them and with --no-pch, and their objects compared (without
+# their debug information, which names the folders the headers were read from); the
+# solution, the stubs and the first N (--grade, default 3) seeded bugs are also graded
+# both ways with BUILD's cg-grade and their results.json compared (all but the times,
+# with each side's module folder, which a GLSL CG_TODO's place names, as OUT/).
 #
 # BUILD (default build/dev) and OLD are build folders with bin/cg-build-submission and
 # its cg-config.json (OLD may be a copy of an older program: OLD/bin/cg-build-submission
@@ -31,11 +32,13 @@ before=""
 runs=5
 same=""
 grade=3
+bugs=100000
 while [[ $# -gt 0 ]]; do
   case "$1" in
     --runs) runs="${2:?--runs needs a number}"; shift 2 ;;
     --same) same=1; shift ;;
     --grade) grade="${2:?--grade needs a number}"; shift 2 ;;
+    --bugs) bugs="${2:?--bugs needs a number}"; shift 2 ;;
     --before) before="$(cd "${2:?--before needs a build folder}" && pwd)"; shift 2 ;;
     -h|--help) sed -n '2,26p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
     *) build="$1"; shift ;;
@@ -50,13 +53,13 @@ work="$(mktemp -d)"
 trap 'rm -rf "$work"' EXIT
 
 if [[ -n "$same" ]]; then
-python3 - "$repo" "$work" "$build" "$grade" <<'PY'
+python3 - "$repo" "$work" "$build" "$grade" "$bugs" <<'PY'
 import concurrent.futures, json, os, shutil, subprocess, sys
 
-repo, work, build, grade = sys.argv[1], sys.argv[2], sys.argv[3], int(sys.argv[4])
+repo, work, build, grade, bugs = sys.argv[1], sys.argv[2], sys.argv[3], int(sys.argv[4]), int(sys.argv[5])
 files = [l.strip() for l in open(os.path.join(repo, "assignments/student-files.txt"))
          if l.strip() and not l.startswith("#")]
-mutants = json.load(open(os.path.join(repo, "tests/mutants/mutants.json")))["mutants"]
+mutants = json.load(open(os.path.join(repo, "tests/mutants/mutants.json")))["mutants"][:bugs]
 subs = {}
 def make(name, mutant=None, stubs=False):
     folder = os.path.join(work, "submissions", name)
@@ -88,14 +91,19 @@ def build_both(name):
     if rc_a != 0:
         same = open(os.path.join(a, "compile-errors.txt")).read() == open(os.path.join(b, "compile-errors.txt")).read()
         return name, None if same else "the compile errors differ", 0
-    used = json.load(open(os.path.join(a, "timings.json")))["files_with_pch"]
-    for o in sorted(os.listdir(os.path.join(a, "obj"))):
-        if not o.endswith(".o"):
+    timing = json.load(open(os.path.join(a, "timings.json")))
+    used = timing["files_with_pch"] + timing.get("files_from_stubs", 0)
+    # Each student file's object: compiled into obj/, or the stub's object of the build.
+    for run in timing["runs"]:
+        if run["what"] == "link":
             continue
+        stub = run["what"].endswith(": the stub's object")
+        rel = run["what"].split(":")[0] if stub else run["what"].split()[1]
+        o = os.path.splitext(os.path.basename(rel))[0] + ".o"
         stripped = []
-        for side in (a, b):
+        for side, made in ((a, run["command"][0] if stub else os.path.join(a, "obj", o)), (b, os.path.join(b, "obj", o))):
             target = os.path.join(side, "stripped-" + o)
-            subprocess.run(["objcopy", "--strip-debug", os.path.join(side, "obj", o), target], check=True)
+            subprocess.run(["objcopy", "--strip-debug", made, target], check=True)
             stripped.append(open(target, "rb").read())
         if stripped[0] != stripped[1]:
             return name, f"{o} differs", used
@@ -106,7 +114,8 @@ with concurrent.futures.ThreadPoolExecutor(max_workers=os.cpu_count() or 2) as p
 bad = [(n, why) for n, why, _ in checked if why]
 with_pch = sum(u for _, _, u in checked)
 print(f"submission_build --same: {len(checked)} submissions (the solution, the stubs, {len(mutants)} seeded bugs) "
-      f"built with and without the precompiled headers ({with_pch} files compiled with them): "
+      f"built with and without the precompiled headers ({with_pch} files compiled with them or "
+      f"linked from the stubs' objects): "
       f"{len(checked) - len(bad)} the same objects")
 for n, why in bad:
     print(f"  DIFFERENT: {n}: {why}")
@@ -240,6 +249,10 @@ for side, b in sides:
     print(f"    the solution's build, split (median): staging {med(x['staging_s'] for x in t) * 1000:.0f} ms, "
           f"cage set-up {med(x['cage_setup_s'] for x in t) * 1000:.0f} ms, "
           f"{t[0].get('files_with_pch', 0)} of {t[0].get('files', 0)} files with precompiled headers")
+    st = splits[side]["stubs"][0]
+    if "files_from_stubs" in st:
+        print(f"    the stubs' build: {st['files_from_stubs']} of {st['files']} files linked from the stubs' objects of "
+              f"this build, {st['files_with_pch']} compiled with precompiled headers")
     flags = None
     for j, run in enumerate(t[0]["runs"]):
         command = run["command"]
@@ -256,7 +269,7 @@ for side, b in sides:
     for kind in ("stubs", "compile error"):
         x = splits[side][kind][0]
         runs_text = ", ".join(r["what"].replace("compile ", "") for r in x["runs"])
-        print(f"    {kind}: {len(x['runs'])} compiler runs ({runs_text})")
+        print(f"    {kind}: {len(x['runs'])} steps ({runs_text})")
 if before:
     print(f"  after / before, CPU per submission in the class mix: {mean_cpu['after'] / mean_cpu['before']:.2f}")
 PY

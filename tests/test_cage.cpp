@@ -254,7 +254,7 @@ std::string strippedObject(const std::string& object, const std::string& into) {
 
 }  // namespace
 
-TEST_CASE("with the precompiled headers the solution and the stubs compile to the same objects as without",
+TEST_CASE("with the precompiled headers and the stubs' objects, the solution and the stubs build the same objects as without",
           "[cage][pch]") {
     const std::string root = cg::test::tempDir("cage-pch-same");
     makeSubmission(root + "/solution", true);
@@ -267,21 +267,28 @@ TEST_CASE("with the precompiled headers the solution and the stubs compile to th
         INFO(a.output << b.output);
         REQUIRE(a.exitCode == 0);
         REQUIRE(b.exitCode == 0);
-        // Every student file of the stubs and the solution has a precompiled prefix.
+        // Every student file of the solution has a precompiled prefix; the stubs' files
+        // are linked from the stubs' objects of this build.
         const nlohmann::json ta = nlohmann::json::parse(cg::test::readText(with + "/timings.json"));
         const nlohmann::json tb = nlohmann::json::parse(cg::test::readText(without + "/timings.json"));
-        CHECK(ta["files_with_pch"] == ta["files"]);
+        const bool stubs = std::string(who) == "stubs";
+        CHECK(ta[stubs ? "files_from_stubs" : "files_with_pch"] == ta["files"]);
         CHECK(tb["files_with_pch"] == 0);
+        CHECK(tb["files_from_stubs"] == 0);
         // GCC used them (-Winvalid-pch would say why not).
         CHECK_THAT(a.output, !Contains("invalid-pch") && !Contains(".gch"));
         int objects = 0;
-        for (const auto& entry : fs::directory_iterator(with + "/obj")) {
-            if (entry.path().extension() != ".o") continue;
+        for (const nlohmann::json& run : ta["runs"]) {
+            const std::string what = run["what"];
+            if (what == "link") continue;
             ++objects;
-            const std::string name = entry.path().filename().string();
-            INFO(name);
-            CHECK(strippedObject(entry.path().string(), root + "/a.o") ==
-                  strippedObject(without + "/obj/" + name, root + "/b.o"));
+            // "compile a1_vectors/vectors.cpp ..." or "a1_vectors/vectors.cpp: the stub's object"
+            const std::string rel = what.rfind("compile ", 0) == 0 ? what.substr(8, what.find(' ', 8) - 8)
+                                                                   : what.substr(0, what.find(':'));
+            const std::string name = fs::path(rel).stem().string() + ".o";
+            INFO(what);
+            const std::string made = stubs ? run["command"][0].get<std::string>() : with + "/obj/" + name;
+            CHECK(strippedObject(made, root + "/a.o") == strippedObject(without + "/obj/" + name, root + "/b.o"));
         }
         CHECK(objects == ta["files"].get<int>());
     }
@@ -298,6 +305,11 @@ TEST_CASE("precompiled headers that are out of date are not used", "[cage][pch]"
     CHECK(current.match(cg::grader::leadingIncludes(
               cg::test::readText(cg::test::sourcePath("assignments/a2_brdf/brdf.cpp")))) != nullptr);
     CHECK(current.match({"<iostream>", "\"cg/brdf.h\""}) == nullptr);
+    // A stub's object stands in only for the stub's own text, byte for byte.
+    const std::string stub = cg::test::readText(cg::test::sourcePath("assignments/a1_vectors/vectors.cpp"));
+    CHECK_FALSE(current.stubObject("a1_vectors/vectors.cpp", stub).empty());
+    CHECK(current.stubObject("a1_vectors/vectors.cpp", stub + "\n").empty());
+    CHECK(current.stubObject("a2_brdf/brdf.cpp", stub).empty());
 
     // A contract header that differs from the one they were made from.
     const std::string root = cg::test::tempDir("cage-pch-stale");

@@ -17,7 +17,9 @@
 //      limit per process and a process count of its own. A file that begins with a
 //      stub's #include lines is compiled with those headers precompiled once per grader
 //      build (pch.h: the same objects, half the time); its compile error, if any, is
-//      reported from a compile without them, so the messages are those of before.
+//      reported from a compile without them, so the messages are those of before. A
+//      file that is its stub byte for byte is linked from the stub's object, compiled
+//      once per build in the same way.
 // Nothing a submission names in an #include, __has_include or .incbin reaches the
 // grader's tree, another submission, /dev or /proc. A compile stopped by a limit is a
 // compile error with its reason, and costs only this submission.
@@ -205,7 +207,8 @@ int main(int argc, char** argv) {
                  "build even where the kernel has no Landlock (the compiler could then read any file the user can)");
     app.add_flag("-q,--quiet", quiet, "print only errors");
     app.add_flag("--no-pch", noPch,
-                 "compile every file without the precompiled headers of cg-cage-pch (the same code, slower)");
+                 "compile every file, without the precompiled headers and the stubs' objects of cg-cage-pch (the same "
+                 "code, slower)");
     app.add_flag("--timings", timings,
                  "write OUT/timings.json: staging, the cage's set-up, each compiler run (its command, wall and CPU "
                  "seconds), the link");
@@ -304,7 +307,7 @@ int main(int argc, char** argv) {
         std::string stopped;
         std::vector<std::string> objects;
         bool ok = true;
-        int withPch = 0, sources = 0;
+        int withPch = 0, fromStubs = 0, sources = 0;
         for (const auto& [rel, how] : staged.files) {
             if (fs::path(rel).extension() != ".cpp") continue;
             ++sources;
@@ -317,7 +320,15 @@ int main(int argc, char** argv) {
             const PchPrefix* prefix = nullptr;
             if (!pchs.empty()) {
                 std::ifstream in(src / rel, std::ios::binary);
-                prefix = pchs.match(leadingIncludes(std::string(std::istreambuf_iterator<char>(in), {})));
+                const std::string text(std::istreambuf_iterator<char>(in), {});
+                // The stub as it is: its object from this build, the one this compile would make.
+                if (const std::string stub = pchs.stubObject(rel, text); !stub.empty()) {
+                    objects.push_back(stub);
+                    ++fromStubs;
+                    record(rel + ": the stub's object", {stub}, Step{true, "", "", 0.0, 0.0, 0.0});
+                    continue;
+                }
+                prefix = pchs.match(leadingIncludes(text));
             }
             Step step;
             if (prefix) {
@@ -360,13 +371,15 @@ int main(int argc, char** argv) {
         if (timings) {
             timing["compile_and_link_s"] = seconds;
             timing["files_with_pch"] = withPch;
+            timing["files_from_stubs"] = fromStubs;
             timing["files"] = sources;
             if (!pchs.empty()) timing["pch_dir"] = pchs.dir();
             writeText(outDir / "timings.json", timing.dump(2) + "\n");
         }
         if (!quiet && !pchs.empty()) {
-            std::printf("cg-build-submission: %d of %d files compiled with the precompiled headers of %s\n", withPch,
-                        sources, pchs.dir().c_str());
+            std::printf("cg-build-submission: of %d files, %d compiled with the precompiled headers of %s, %d the "
+                        "stubs' objects from there\n",
+                        sources, withPch, pchs.dir().c_str(), fromStubs);
         }
         if (!ok) {
             std::string text = stopped.empty() ? messages : stopped + "\n\n" + messages;

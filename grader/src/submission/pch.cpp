@@ -171,6 +171,13 @@ std::vector<std::string> leadingIncludes(const std::string& text) {
     return includes;
 }
 
+std::string PchSet::stubObject(const std::string& rel, const std::string& text) const {
+    for (const Stub& stub : stubs_) {
+        if (stub.file == rel) return readFile(stub.source) == text ? stub.object : "";
+    }
+    return "";
+}
+
 const PchPrefix* PchSet::match(const std::vector<std::string>& includes) const {
     const PchPrefix* best = nullptr;
     for (const PchPrefix& p : prefixes_) {
@@ -214,6 +221,10 @@ PchSet PchSet::load(const std::string& dir, const Toolchain& toolchain, const st
                 return set;
             }
         }
+        for (const auto& stub : m.value("stubs", nlohmann::json::array())) {
+            set.stubs_.push_back({stub.at("file").get<std::string>(), dir + "/" + stub.at("source").get<std::string>(),
+                                  dir + "/" + stub.at("object").get<std::string>()});
+        }
         for (const auto& p : m.at("prefixes")) {
             PchPrefix prefix;
             prefix.includes = p.at("includes").get<std::vector<std::string>>();
@@ -228,7 +239,7 @@ PchSet PchSet::load(const std::string& dir, const Toolchain& toolchain, const st
 }
 
 void preparePchs(const std::string& dirArg, const Toolchain& toolchain, const std::vector<std::string>& sources,
-                 const std::string& contractInclude) {
+                 const std::vector<std::pair<std::string, std::string>>& stubs, const std::string& contractInclude) {
     const fs::path dir = fs::absolute(dirArg).lexically_normal();
     // Made beside and renamed into place, so that a build running meanwhile finds the
     // old set, none, or the new one whole (none: it compiles without, as before).
@@ -261,20 +272,19 @@ void preparePchs(const std::string& dirArg, const Toolchain& toolchain, const st
     nlohmann::json manifest = {{"cxx", toolchain.cxx},
                                {"flags", toolchain.flags},
                                {"prefixes", nlohmann::json::array()},
+                               {"stubs", nlohmann::json::array()},
                                {"inputs", nlohmann::json::array()}};
-    std::vector<std::string> inputs;
-    for (size_t i = 0; i < prefixes.size(); ++i) {
-        const std::string header = "prefix-" + std::to_string(i) + ".h";
-        std::string text = "// Made by cg-cage-pch: the first #include lines of a stub or solution.\n";
-        for (const std::string& name : prefixes[i]) text += "#include " + name + "\n";
-        writeFile(fresh / header, text);
-        // Compiled as the cage compiles a student file: from the folder that holds the
-        // contract headers as include/cg, with the same flags and environment.
+    std::vector<std::string> inputs, outputs;
+    // Compiled as the cage compiles a student file: from a folder that holds the
+    // contract headers as include/cg, with the same flags and environment; every file
+    // the compiler read goes to the manifest's inputs.
+    auto compile = [&](const std::vector<std::string>& args, const std::string& output, const std::string& what) {
         ChildSpec spec;
         spec.argv = {"/usr/bin/env", "-C", fresh.string(), "--", toolchain.cxx};
         spec.argv.insert(spec.argv.end(), toolchain.flags.begin(), toolchain.flags.end());
-        spec.argv.insert(spec.argv.end(),
-                         {"-Iinclude", "-x", "c++-header", header, "-o", header + ".gch", "-MD", "-MF", header + ".d"});
+        spec.argv.push_back("-Iinclude");
+        spec.argv.insert(spec.argv.end(), args.begin(), args.end());
+        spec.argv.insert(spec.argv.end(), {"-o", output, "-MD", "-MF", output + ".d"});
         spec.onlyThisEnvironment = true;
         spec.environment = {"PATH=/usr/bin:/bin", "LC_ALL=C"};
         spec.timeoutSeconds = 300.0;
@@ -283,28 +293,43 @@ void preparePchs(const std::string& dirArg, const Toolchain& toolchain, const st
         spec.limits.cpuSeconds = 300.0;
         const ChildResult r = runChild(spec);
         if (r.outcome != ChildResult::Outcome::Exited || r.exitCode != 0) {
-            throw cg::Error("cannot precompile " + text + ": " + r.describe(spec.timeoutSeconds) + "\n" + r.output);
+            throw cg::Error("cannot compile " + what + ": " + r.describe(spec.timeoutSeconds) + "\n" + r.output);
         }
-        for (const std::string& dep : dependencies(readFile((fresh / (header + ".d")).string()))) {
-            const fs::path p = fs::path(dep).is_absolute() ? fs::path(dep) : fresh / dep;
+        for (const std::string& dep : dependencies(readFile((fresh / (output + ".d")).string()))) {
+            const fs::path p = (fs::path(dep).is_absolute() ? fs::path(dep) : fresh / dep).lexically_normal();
             // The folder's own files are checked where they will lie, after the rename.
-            const std::string shown = (p.lexically_normal().string().rfind(fresh.string() + "/", 0) == 0)
-                                          ? (dir / p.lexically_normal().lexically_relative(fresh)).string()
-                                          : p.lexically_normal().string();
+            const std::string shown = p.string().rfind(fresh.string() + "/", 0) == 0
+                                          ? (dir / p.lexically_relative(fresh)).string()
+                                          : p.string();
             if (std::find(inputs.begin(), inputs.end(), shown) == inputs.end()) inputs.push_back(shown);
         }
-        fs::remove(fresh / (header + ".d"));
+        fs::remove(fresh / (output + ".d"));
+        outputs.push_back((dir / output).string());
+    };
+    for (size_t i = 0; i < prefixes.size(); ++i) {
+        const std::string header = "prefix-" + std::to_string(i) + ".h";
+        std::string text = "// Made by cg-cage-pch: the first #include lines of a stub or solution.\n";
+        for (const std::string& name : prefixes[i]) text += "#include " + name + "\n";
+        writeFile(fresh / header, text);
+        compile({"-x", "c++-header", header}, header + ".gch", text);
         manifest["prefixes"].push_back({{"includes", prefixes[i]}, {"header", header}});
+    }
+    // The stubs at their own paths (a1_vectors/vectors.cpp), as staged: __FILE__ in
+    // their CG_TODOs names the same file as in a submission's build.
+    for (const auto& [rel, path] : stubs) {
+        fs::create_directories((fresh / rel).parent_path());
+        writeFile(fresh / rel, readFile(path));
+        const std::string object = (fs::path(rel).parent_path() / (fs::path(rel).stem().string() + ".o")).string();
+        compile({"-c", rel}, object, "the stub " + rel);
+        manifest["stubs"].push_back({{"file", rel}, {"source", rel}, {"object", object}});
     }
     fs::remove_all(dir);
     fs::rename(fresh, dir);
     // Stamps after the rename (a rename keeps them, but the folder's own files are named
-    // at their final paths), the .gch files too: a set rebuilt under a running grade is
+    // at their final paths), its outputs too: a set rebuilt under a running grade is
     // never mixed with the manifest of another.
     for (const std::string& input : inputs) manifest["inputs"].push_back(stamp(input));
-    for (size_t i = 0; i < prefixes.size(); ++i) {
-        manifest["inputs"].push_back(stamp((dir / ("prefix-" + std::to_string(i) + ".h.gch")).string()));
-    }
+    for (const std::string& output : outputs) manifest["inputs"].push_back(stamp(output));
     writeFile(dir / "manifest.json.tmp", manifest.dump(2) + "\n");
     fs::rename(dir / "manifest.json.tmp", dir / "manifest.json");
 }

@@ -19,9 +19,14 @@
 // on the prefix header's text, which includes the same headers: slower, never
 // different. A compile with a PCH that fails is run again without it, so that a compile
 // error's messages are the same as before, word for word.
+//
+// The stubs themselves are compiled once per build in the same way: a student file
+// that is its stub byte for byte (not handed in, or not begun: most of them early in
+// the term) is linked from that object, the object its compile would make.
 #include "cg/runtime_config.h"
 
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace cg::grader {
@@ -60,18 +65,27 @@ public:
     const std::string& dir() const { return dir_; }
     // The longest prefix whose includes are the first ones of `includes`, or null.
     const PchPrefix* match(const std::vector<std::string>& includes) const;
+    // The stub's object, compiled once per build as the cage would compile it, when the
+    // student file `rel` holds the stub's text byte for byte (a file not handed in, or
+    // not begun); "" otherwise.
+    std::string stubObject(const std::string& rel, const std::string& text) const;
 
 private:
     std::string dir_;
     std::vector<PchPrefix> prefixes_;
+    struct Stub {
+        std::string file, source, object;
+    };
+    std::vector<Stub> stubs_;
     std::string problem_;
 };
 
 // Writes the prefix headers of `sources` (the stubs' and the solutions' student .cpp
 // files: trusted text, never a submission's) into `dir`, with a copy of the contract
-// headers (`contractInclude`/cg), compiles each into its .gch with the toolchain, and
+// headers (`contractInclude`/cg), compiles each into its .gch with the toolchain, also
+// compiles each of `stubs` (student file -> the stub's path) into its object there, and
 // writes manifest.json last. Throws cg::Error when a compile fails.
 void preparePchs(const std::string& dir, const Toolchain& toolchain, const std::vector<std::string>& sources,
-                 const std::string& contractInclude);
+                 const std::vector<std::pair<std::string, std::string>>& stubs, const std::string& contractInclude);
 
 }  // namespace cg::grader

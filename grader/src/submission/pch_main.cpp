@@ -1,7 +1,7 @@
 // cg-cage-pch: precompiles, once per grader build, the headers that the stubs' and the
-// solutions' student files begin with, for cg-build-submission's caged compiles
-// (submission/pch.h says when a submission's file may use one, and why its code is then
-// the same). Run by the build (the target cg_cage_pch, which cg-build-submission
+// solutions' student files begin with, and compiles the stubs themselves, for
+// cg-build-submission's caged compiles (submission/pch.h says when a submission's file
+// may use one, and why its code is then the same). Run by the build (the target cg_cage_pch, which cg-build-submission
 // depends on); by hand:
 //
 //   cg-cage-pch [--out DIR]        default: <build>/cage-pch
@@ -27,15 +27,17 @@ int main(int argc, char** argv) {
         const cg::RuntimeConfig config = cg::RuntimeConfig::load();
         if (out.empty()) out = config.binaryDir + "/cage-pch";
         std::vector<std::string> sources;
+        std::vector<std::pair<std::string, std::string>> stubs;
         for (const std::string& file : config.studentFiles()) {
             if (std::filesystem::path(file).extension() != ".cpp") continue;
             for (const char* tree : {"/assignments/", "/solutions/"}) {
                 const std::string path = config.sourceDir + tree + file;
                 if (std::filesystem::exists(path)) sources.push_back(path);
             }
+            stubs.emplace_back(file, config.sourceDir + "/assignments/" + file);
         }
         try {
-            cg::grader::preparePchs(out, cg::grader::toolchainOf(config), sources,
+            cg::grader::preparePchs(out, cg::grader::toolchainOf(config), sources, stubs,
                                     config.sourceDir + "/assignments/include");
         } catch (const std::exception& e) {
             // A speed-up only: without it every submission compiles as before. The

@@ -33,6 +33,7 @@ add_library(cg_grader STATIC
   src/worker/protocol.cpp
   src/worker/sandbox.cpp
   src/worker/child.cpp
+  src/worker/pool.cpp
   src/reports/results.cpp
   src/reports/terminal.cpp
   src/reports/gradescope.cpp

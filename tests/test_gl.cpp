@@ -159,3 +159,59 @@ TEST_CASE("a table under 2 x 2 nodes is refused before it reaches GL", "[gl]") {
     const cg::BrdfTable tooSmall{1, 2, &one};
     CHECK_THROWS_WITH(cg::gl::uploadBrdfTable(tooSmall), Contains("it needs at least 2 x 2"));
 }
+
+TEST_CASE("a kept program is linked once, and comes back with its uniforms at zero", "[gl]") {
+    std::string why;
+    if (!cg::test::headlessGl(&why)) {
+        WARN("skipped: " << why);
+        return;
+    }
+    auto context = cg::gl::OffscreenContext::create();
+    const std::string root = cg::test::tempDir("kept-programs");
+    const cg::gl::ShaderLibrary library(cg::gl::ShaderSearch{{root + "/student"}, root + "/stubs", root + "/framework", {}});
+    const cg::gl::ShaderSource vs = library.assembleText(
+        "in vec3 aPosition;\nuniform vec3 uOffset;\nvoid main() { gl_Position = vec4(aPosition + uOffset, 1.0); }\n",
+        "<test vertex>");
+    const cg::gl::ShaderSource fs = library.assembleText(
+        "uniform vec4 uColour[2];\nuniform int uMode;\nuniform sampler2D uTable;\nout vec4 c;\n"
+        "void main() { c = uColour[uMode] + texture(uTable, vec2(0.5)); }\n",
+        "<test fragment>");
+    cg::gl::keepPrograms(true);
+    const unsigned first = cg::gl::compileProgram(vs, fs);
+    glUseProgram(first);
+    glUniform3f(glGetUniformLocation(first, "uOffset"), 1.0f, 2.0f, 3.0f);
+    glUniform4f(glGetUniformLocation(first, "uColour[1]"), 4.0f, 5.0f, 6.0f, 7.0f);
+    glUniform1i(glGetUniformLocation(first, "uMode"), 1);
+    glUniform1i(glGetUniformLocation(first, "uTable"), 3);
+    glUseProgram(0);
+    cg::gl::releaseProgram(first);  // kept: not deleted
+    const int linked = cg::gl::compileTimeSoFar().programs;
+
+    // The same two sources: the same program, linked no more, as a fresh link leaves it.
+    const unsigned again = cg::gl::compileProgram(vs, fs);
+    CHECK(again == first);
+    CHECK(glIsProgram(again) == GL_TRUE);
+    CHECK(cg::gl::compileTimeSoFar().programs == linked);
+    float offset[3] = {9, 9, 9}, colour[4] = {9, 9, 9, 9};
+    GLint mode = 9, table = 9;
+    glGetUniformfv(again, glGetUniformLocation(again, "uOffset"), offset);
+    glGetUniformfv(again, glGetUniformLocation(again, "uColour[1]"), colour);
+    glGetUniformiv(again, glGetUniformLocation(again, "uMode"), &mode);
+    glGetUniformiv(again, glGetUniformLocation(again, "uTable"), &table);
+    CHECK(offset[0] == 0.0f);
+    CHECK(offset[2] == 0.0f);
+    CHECK(colour[0] == 0.0f);
+    CHECK(colour[3] == 0.0f);
+    CHECK(mode == 0);
+    CHECK(table == 0);
+
+    // Another source is another program; with keeping off, a release deletes.
+    const cg::gl::ShaderSource other = library.assembleText("out vec4 c;\nvoid main() { c = vec4(1.0); }\n", "<other>");
+    const unsigned different = cg::gl::compileProgram(vs, other);
+    CHECK(different != first);
+    cg::gl::keepPrograms(false);
+    const unsigned loose = cg::gl::compileProgram(vs, other);
+    CHECK(loose != different);
+    cg::gl::releaseProgram(loose);
+    CHECK(glIsProgram(loose) == GL_FALSE);
+}

@@ -115,7 +115,7 @@ int main(int argc, char** argv) {
         backend = "auto";
     int jobs = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
     double timeoutScale = 1.0, memoryMiB = GradeOptions{}.memoryMiB;
-    bool list = false, noColour = false, noSandbox = false, failIfLost = false, verbose = false;
+    bool list = false, noColour = false, noSandbox = false, failIfLost = false, verbose = false, workerPerTest = false;
     app.add_option("--only", only, "grade only these tests: comma-separated id prefixes or globs (A1, A1T2, *extreme)");
     app.add_option("--impl", impl, "the implementation: submission (this build's), solution, stubs, or a test module");
     app.add_option("--results", resultsPath, "also write Gradescope's results.json here");
@@ -139,6 +139,8 @@ int main(int argc, char** argv) {
                  "unimplemented task)");
     app.add_flag("--no-colour,--no-color", noColour, "plain terminal output");
     app.add_flag("--no-sandbox", noSandbox, "run the workers without Landlock, namespaces or dropping to nobody (debugging)");
+    app.add_flag("--worker-per-test", workerPerTest,
+                 "start a worker for each test instead of running them in a few persistent workers (slower; debugging, and the benches' comparison)");
     CLI::App* bless = app.add_subcommand("bless", "make the references from solutions/ (course staff)");
     bless->add_option("--only", only, "only these tests");
     CLI::App* blessSuspectsCmd = app.add_subcommand(
@@ -195,6 +197,7 @@ int main(int argc, char** argv) {
         }
 
         if (!noSandbox) options.sandbox = std::make_shared<Sandbox>(sandboxPolicy(options, tests));
+        options.persistentWorkers = !workerPerTest;
         const auto start = std::chrono::steady_clock::now();
         if (blessingSuspects) {
             if (!keepRenders.empty()) fs::create_directories(keepRenders);

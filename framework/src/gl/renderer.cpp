@@ -60,7 +60,7 @@ struct SceneRenderer::Program {
     GLuint id = 0;
     std::vector<TodoHit> todos;
     ~Program() {
-        if (id) glDeleteProgram(id);
+        releaseProgram(id);
     }
     GLint uniform(const char* name) const { return glGetUniformLocation(id, name); }
 };

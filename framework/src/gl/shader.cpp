@@ -6,6 +6,8 @@
 
 #include <filesystem>
 #include <fstream>
+#include <map>
+#include <set>
 #include <glad/gl.h>
 #include <regex>
 #include <sstream>
@@ -493,7 +495,66 @@ struct CompileTimer {
 
 CompileTime compileTimeSoFar() { return gCompileTime; }
 
+namespace {
+
+bool gKeepPrograms = false;
+std::map<std::pair<std::string, std::string>, GLuint> gKeptPrograms;
+std::set<GLuint> gKept;
+
+// Every active uniform back to zero (samplers to unit 0), as glLinkProgram leaves them.
+void zeroUniforms(GLuint program) {
+    GLint count = 0, longest = 0;
+    glGetProgramiv(program, GL_ACTIVE_UNIFORMS, &count);
+    glGetProgramiv(program, GL_ACTIVE_UNIFORM_MAX_LENGTH, &longest);
+    std::vector<char> name(static_cast<size_t>(std::max(longest, 1)) + 16);
+    GLint previous = 0;
+    glGetIntegerv(GL_CURRENT_PROGRAM, &previous);
+    glUseProgram(program);
+    const std::vector<float> zeros(16 * 1024, 0.0f);
+    const std::vector<GLint> intZeros(16 * 1024, 0);
+    for (GLint i = 0; i < count; ++i) {
+        GLint size = 0;
+        GLenum type = 0;
+        GLsizei length = 0;
+        glGetActiveUniform(program, static_cast<GLuint>(i), static_cast<GLsizei>(name.size()), &length, &size, &type,
+                           name.data());
+        const GLint location = glGetUniformLocation(program, name.data());
+        if (location < 0) continue;  // in a uniform block
+        const GLsizei n = std::min<GLsizei>(size, 1024);
+        switch (type) {
+            case GL_FLOAT: glUniform1fv(location, n, zeros.data()); break;
+            case GL_FLOAT_VEC2: glUniform2fv(location, n, zeros.data()); break;
+            case GL_FLOAT_VEC3: glUniform3fv(location, n, zeros.data()); break;
+            case GL_FLOAT_VEC4: glUniform4fv(location, n, zeros.data()); break;
+            case GL_FLOAT_MAT2: glUniformMatrix2fv(location, n, GL_FALSE, zeros.data()); break;
+            case GL_FLOAT_MAT3: glUniformMatrix3fv(location, n, GL_FALSE, zeros.data()); break;
+            case GL_FLOAT_MAT4: glUniformMatrix4fv(location, n, GL_FALSE, zeros.data()); break;
+            case GL_INT_VEC2: case GL_BOOL_VEC2: glUniform2iv(location, n, intZeros.data()); break;
+            case GL_INT_VEC3: case GL_BOOL_VEC3: glUniform3iv(location, n, intZeros.data()); break;
+            case GL_INT_VEC4: case GL_BOOL_VEC4: glUniform4iv(location, n, intZeros.data()); break;
+            case GL_UNSIGNED_INT: glUniform1uiv(location, n, reinterpret_cast<const GLuint*>(intZeros.data())); break;
+            default: glUniform1iv(location, n, intZeros.data()); break;  // int, bool, the samplers
+        }
+    }
+    glUseProgram(static_cast<GLuint>(previous));
+}
+
+}  // namespace
+
+void keepPrograms(bool on) { gKeepPrograms = on; }
+
+void releaseProgram(unsigned program) {
+    if (program && !gKept.count(program)) glDeleteProgram(program);
+}
+
 unsigned compileProgram(const ShaderSource& vertex, const ShaderSource& fragment) {
+    if (gKeepPrograms) {
+        const auto kept = gKeptPrograms.find({vertex.text, fragment.text});
+        if (kept != gKeptPrograms.end()) {
+            zeroUniforms(kept->second);
+            return kept->second;
+        }
+    }
     const CompileTimer timer;
     const GLuint vs = compileStage(GL_VERTEX_SHADER, vertex);
     GLuint fsh = 0;
@@ -521,6 +582,10 @@ unsigned compileProgram(const ShaderSource& vertex, const ShaderSource& fragment
         const std::string message = linkMessage(infoLog(program, true), vertex, fragment);
         glDeleteProgram(program);
         throw ShaderError(message);
+    }
+    if (gKeepPrograms) {
+        gKeptPrograms[{vertex.text, fragment.text}] = program;
+        gKept.insert(program);
     }
     return program;
 }

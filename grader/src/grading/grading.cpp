@@ -5,6 +5,7 @@
 #include "kinds/image_explain.h"
 #include "kinds/kinds.h"
 #include "worker/client.h"
+#include "worker/pool.h"
 #include "worker/sandbox.h"
 
 #include "probes/probes.h"
@@ -125,7 +126,19 @@ std::vector<Result> runPool(const std::vector<const RubricTest*>& tests, int job
     std::vector<Result> results(tests.size());
     std::mutex mutex;
     size_t done = 0;
-    runConcurrently(tests.size(), jobs, [&](size_t i) {
+    // The second and later tests of a function in a language (a GLSL function's extreme
+    // cases after its random inputs) run after all the others, so that with -j 2 they
+    // are not compiled by two persistent GL workers at once, but find their programs in
+    // the worker that made them (worker/pool.h). The results keep the rubric's order.
+    std::vector<size_t> order, later;
+    std::set<std::pair<std::string, std::string>> seen;
+    for (size_t i = 0; i < tests.size(); ++i) {
+        const bool repeat = !tests[i]->function.empty() && !seen.insert({tests[i]->function, tests[i]->language}).second;
+        (repeat ? later : order).push_back(i);
+    }
+    order.insert(order.end(), later.begin(), later.end());
+    runConcurrently(tests.size(), jobs, [&](size_t k) {
+        const size_t i = order[k];
         results[i] = work(*tests[i]);
         std::lock_guard<std::mutex> lock(mutex);
         ++done;
@@ -186,8 +199,20 @@ int effectiveJobs(const GradeOptions& options) {
     return std::max(1, options.jobs);
 }
 
-std::vector<TestResult> gradeTests(const std::vector<const RubricTest*>& tests, const GradeOptions& options,
+// The options with this grading's persistent workers (worker/pool.h), unless they are
+// off or already given. C++ tests run in a persistent forking worker only where the
+// sandbox gives each worker a PID namespace of its own.
+GradeOptions withWorkerPool(const GradeOptions& options) {
+    GradeOptions withPool = options;
+    if (withPool.persistentWorkers && !withPool.pool) {
+        withPool.pool = std::make_shared<WorkerPool>(options.sandbox && options.sandbox->namespaces());
+    }
+    return withPool;
+}
+
+std::vector<TestResult> gradeTests(const std::vector<const RubricTest*>& tests, const GradeOptions& givenOptions,
                                    const std::function<void(const TestResult&, size_t, size_t)>& progress) {
+    const GradeOptions options = withWorkerPool(givenOptions);
     const int jobs = effectiveJobs(options);
     std::vector<TestResult> results = runPool<TestResult>(
         tests, jobs, [&](const RubricTest& t) { return gradeOne(t, options); }, progress);
@@ -222,7 +247,8 @@ std::vector<TestResult> gradeTests(const std::vector<const RubricTest*>& tests, 
     return results;
 }
 
-std::vector<BlessOutcome> blessTests(const std::vector<const RubricTest*>& tests, const GradeOptions& options) {
+std::vector<BlessOutcome> blessTests(const std::vector<const RubricTest*>& tests, const GradeOptions& givenOptions) {
+    const GradeOptions options = withWorkerPool(givenOptions);
     return runPool<BlessOutcome>(
         tests, effectiveJobs(options),
         [&](const RubricTest& test) {

@@ -24,6 +24,12 @@ struct GradeOptions {
     // terabytes of shadow memory, never set it).
     double memoryMiB = 4096;
     std::shared_ptr<const class Sandbox> sandbox;  // the walls around every worker, or none
+    // Tests run in persistent workers (worker/pool.h); false: each in a worker of its
+    // own, as cg-grade --worker-per-test (debugging, and the benches' "before").
+    bool persistentWorkers = true;
+    // The persistent workers of this grading: made by gradeTests and blessTests when
+    // persistentWorkers is on and none is given, and ended with them.
+    std::shared_ptr<class WorkerPool> pool;
 };
 
 struct BlessOutcome {

@@ -14,6 +14,7 @@
 #include <thread>
 #include <sys/prctl.h>
 #include <sys/resource.h>
+#include <sys/socket.h>
 #include <sys/stat.h>
 #include <sys/mman.h>
 #include <sys/syscall.h>
@@ -28,13 +29,6 @@ namespace cg::grader {
 namespace {
 
 using Clock = std::chrono::steady_clock;
-
-// Async-signal-safe (clock_gettime), so the child may read it between fork and exec.
-double clockSeconds(clockid_t clock) {
-    timespec t{};
-    clock_gettime(clock, &t);
-    return static_cast<double>(t.tv_sec) + static_cast<double>(t.tv_nsec) * 1e-9;
-}
 
 void setLimit(int resource, rlim_t value) {
     struct rlimit limit{value, value};
@@ -118,9 +112,81 @@ void say(const char* message) {
     _exit(127);
 }
 
-void setNonBlocking(int fd) { fcntl(fd, F_SETFL, fcntl(fd, F_GETFL) | O_NONBLOCK); }
-
 }  // namespace
+
+double clockSeconds(clockid_t clock) {
+    timespec t{};
+    clock_gettime(clock, &t);
+    return static_cast<double>(t.tv_sec) + static_cast<double>(t.tv_nsec) * 1e-9;
+}
+
+void setNonBlocking(int fd) {
+    if (fd >= 0) fcntl(fd, F_SETFL, fcntl(fd, F_GETFL) | O_NONBLOCK);
+}
+
+namespace {
+Clock::duration seconds(double s) {
+    return std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(s));
+}
+}  // namespace
+
+LimitWatch::LimitWatch(const ChildSpec& spec, pid_t group, double cpuBefore)
+    : group_(group),
+      cpuBefore_(cpuBefore),
+      cpuLimit_(spec.cpuLimitSeconds),
+      deadline_(Clock::now() + seconds(spec.timeoutSeconds)),
+      nextSample_(Clock::now()),
+      grace_(seconds(spec.cpuLimitSeconds > 0 ? std::min(1.0, spec.timeoutSeconds / 4.0)
+                                               : std::min(0.3, spec.timeoutSeconds / 10.0))) {}
+
+void LimitWatch::askToStop(Stop why, Clock::time_point now) {
+    // To the group: in a sandbox the worker is a grandchild (sandbox.h).
+    kill(-group_, SIGTERM);
+    stop_ = why;
+    stopAt_ = now + grace_;
+}
+
+bool LimitWatch::check(double& cpuSeconds) {
+    const auto now = Clock::now();
+    if (now >= stopAt_ || now >= deadline_) {
+        if (stop_ == Stop::None) stop_ = Stop::Wall;
+        return false;
+    }
+    if (stop_ == Stop::None && now >= deadline_ - grace_) askToStop(Stop::Wall, now);
+    if (cpuLimit_ > 0 && now >= nextSample_) {
+        cpuSeconds = std::max(cpuSeconds, treeCpuSeconds(group_) - cpuBefore_);
+        nextSample_ = now + std::chrono::milliseconds(40);
+        if (stop_ == Stop::None && cpuSeconds >= cpuLimit_) askToStop(Stop::Cpu, now);
+    }
+    return true;
+}
+
+int LimitWatch::pollMilliseconds() const {
+    const long long left =
+        std::chrono::duration_cast<std::chrono::milliseconds>(std::min(deadline_, stopAt_) - Clock::now()).count() + 1;
+    return static_cast<int>(std::max(0LL, std::min(left, 20LL)));
+}
+
+void drainPipe(int& fd, std::string& into, size_t cap, bool whole, bool& truncated, size_t* counted) {
+    char buffer[65536];
+    while (fd >= 0) {
+        const ssize_t n = read(fd, buffer, sizeof buffer);
+        if (n > 0) {
+            const size_t got = static_cast<size_t>(n);
+            if (counted) *counted += got;
+            if (into.size() + got > cap) {
+                truncated = true;
+                if (!whole) into.append(buffer, cap - std::min(cap, into.size()));
+            } else {
+                into.append(buffer, got);
+            }
+            continue;
+        }
+        if (n < 0 && (errno == EAGAIN || errno == EINTR)) return;
+        close(fd);  // end of file, or an error
+        fd = -1;
+    }
+}
 
 std::string signalName(int signal) {
     switch (signal) {
@@ -234,21 +300,32 @@ double treeCpuSeconds(pid_t root) {
     return static_cast<double>(ticks) * secondsPerTick;
 }
 
-ChildResult runChild(const ChildSpec& spec) {
-    ChildResult r;
-    r.timing.started = clockSeconds(CLOCK_MONOTONIC);
-    const double cpuAtStart = clockSeconds(CLOCK_THREAD_CPUTIME_ID);
+StartedChild startChild(const ChildSpec& spec, bool socketInput) {
+    StartedChild c;
     int inPipe[2], outPipe[2], resultPipe[2];
-    if (pipe2(inPipe, O_CLOEXEC) != 0) {
-        r.spawnError = std::strerror(errno);
-        return r;
+    // A persistent worker's stdin is a socket, so that each test's pipes can be handed
+    // over with its request (SCM_RIGHTS; worker/pool.h); its fd 3 is then not used.
+    const int inMade = socketInput ? socketpair(AF_UNIX, SOCK_STREAM | SOCK_CLOEXEC, 0, inPipe) : pipe2(inPipe, O_CLOEXEC);
+    if (inMade != 0) {
+        c.error = std::strerror(errno);
+        return c;
     }
     if (pipe2(outPipe, O_CLOEXEC) != 0 || pipe2(resultPipe, O_CLOEXEC) != 0) {
-        r.spawnError = std::strerror(errno);
+        c.error = std::strerror(errno);
         close(inPipe[0]);
         close(inPipe[1]);
-        return r;
+        return c;
     }
+    if (socketInput) {
+        close(resultPipe[0]);
+        close(resultPipe[1]);
+        resultPipe[0] = resultPipe[1] = -1;
+    }
+    auto closeAll = [&] {
+        for (int fd : {inPipe[0], inPipe[1], outPipe[0], outPipe[1], resultPipe[0], resultPipe[1]}) {
+            if (fd >= 0) close(fd);
+        }
+    };
 
     // Everything the child needs is built before fork: after it, only exec-safe calls.
     std::vector<char*> argv;
@@ -272,31 +349,20 @@ ChildResult runChild(const ChildSpec& spec) {
     const int outputFd =
         spec.outputFile.empty() ? -1 : open(spec.outputFile.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0600);
     if (!spec.outputFile.empty() && outputFd < 0) {
-        r.spawnError = spec.outputFile + ": " + std::strerror(errno);
-        for (int fd : {inPipe[0], inPipe[1], outPipe[0], outPipe[1], resultPipe[0], resultPipe[1]}) close(fd);
-        return r;
+        c.error = spec.outputFile + ": " + std::strerror(errno);
+        closeAll();
+        return c;
     }
     // The child's own process wall, where the sandbox makes one per child (a cgroup).
-    const std::string processGroup =
-        spec.sandbox ? spec.sandbox->makeProcessGroup(spec.limits.processes) : std::string();
+    c.processGroup = spec.sandbox ? spec.sandbox->makeProcessGroup(spec.limits.processes) : std::string();
     // The child writes when its exec starts here (a shared page outlives the exec in the
     // parent; with namespaces the worker is a grandchild, which inherits it too).
     void* page = mmap(nullptr, sizeof(double), PROT_READ | PROT_WRITE, MAP_SHARED | MAP_ANONYMOUS, -1, 0);
-    volatile double* execAt = page == MAP_FAILED ? nullptr : static_cast<volatile double*>(page);
-    if (execAt) *execAt = 0.0;
-    auto recordTiming = [&] {
-        r.timing.ended = clockSeconds(CLOCK_MONOTONIC);
-        r.timing.parentCpu = clockSeconds(CLOCK_THREAD_CPUTIME_ID) - cpuAtStart;
-        if (execAt) {
-            r.timing.exec = *execAt;
-            munmap(page, sizeof(double));
-        }
-    };
-    r.timing.forked = clockSeconds(CLOCK_MONOTONIC);
-    r.timing.spawnCpu = clockSeconds(CLOCK_THREAD_CPUTIME_ID) - cpuAtStart;
-    const auto start = Clock::now();
+    c.execAt = page == MAP_FAILED ? nullptr : static_cast<volatile double*>(page);
+    if (c.execAt) *c.execAt = 0.0;
     // A fork that fails for want of a process slot (EAGAIN: the machine is full, perhaps
     // of another grading's fork bomb) is tried again for a while: it is not the test's.
+    c.forked = clockSeconds(CLOCK_MONOTONIC);
     pid_t pid = -1;
     for (int attempt = 0; attempt < 12; ++attempt) {
         pid = fork();
@@ -304,29 +370,65 @@ ChildResult runChild(const ChildSpec& spec) {
         std::this_thread::sleep_for(std::chrono::milliseconds(50 << std::min(attempt, 4)));
     }
     if (pid < 0) {
-        r.spawnError = std::string("fork: ") + std::strerror(errno);
-        for (int fd : {inPipe[0], inPipe[1], outPipe[0], outPipe[1], resultPipe[0], resultPipe[1]}) close(fd);
-        if (spec.sandbox) spec.sandbox->removeProcessGroup(processGroup);
-        recordTiming();
-        return r;
+        c.error = std::string("fork: ") + std::strerror(errno);
+        closeAll();
+        if (outputFd >= 0) close(outputFd);
+        if (spec.sandbox) spec.sandbox->removeProcessGroup(c.processGroup);
+        c.releaseExecPage();
+        return c;
     }
     if (pid == 0) {
         execChild(spec, argv.data(), envp.data(), inPipe[0], outputFd >= 0 ? outputFd : outPipe[1],
-                  outputFd >= 0 ? -1 : resultPipe[1], processGroup.empty() ? nullptr : processGroup.c_str(), execAt);
+                  outputFd >= 0 ? -1 : resultPipe[1], c.processGroup.empty() ? nullptr : c.processGroup.c_str(),
+                  c.execAt);
     }
     setpgid(pid, pid);  // also here, so that kill(-pid) works whoever runs first
+    c.pid = pid;
     close(inPipe[0]);
     close(outPipe[1]);
-    close(resultPipe[1]);
-
-    int inFd = inPipe[1], outFd = outPipe[0], resultFd = resultPipe[0];
+    if (resultPipe[1] >= 0) close(resultPipe[1]);
+    c.input = inPipe[1];
+    c.output = outPipe[0];
+    c.result = resultPipe[0];
     if (outputFd >= 0) {
         // Nothing comes through the pipes: the file has it all.
         close(outputFd);
-        close(outFd);
-        close(resultFd);
-        outFd = resultFd = -1;
+        close(c.output);
+        if (c.result >= 0) close(c.result);
+        c.output = c.result = -1;
     }
+    return c;
+}
+
+double StartedChild::execTime() const { return execAt ? *execAt : 0.0; }
+
+void StartedChild::releaseExecPage() {
+    if (execAt) munmap(const_cast<double*>(execAt), sizeof(double));
+    execAt = nullptr;
+}
+
+ChildResult runChild(const ChildSpec& spec) {
+    ChildResult r;
+    r.timing.started = clockSeconds(CLOCK_MONOTONIC);
+    const double cpuAtStart = clockSeconds(CLOCK_THREAD_CPUTIME_ID);
+    StartedChild child = startChild(spec, false);
+    r.timing.forked = child.forked;
+    auto recordTiming = [&] {
+        r.timing.ended = clockSeconds(CLOCK_MONOTONIC);
+        r.timing.parentCpu = clockSeconds(CLOCK_THREAD_CPUTIME_ID) - cpuAtStart;
+        r.timing.exec = child.execTime();
+        child.releaseExecPage();
+    };
+    r.timing.spawnCpu = clockSeconds(CLOCK_THREAD_CPUTIME_ID) - cpuAtStart;
+    if (child.pid < 0) {
+        r.spawnError = child.error;
+        recordTiming();
+        return r;
+    }
+    const auto start = Clock::now();
+    const pid_t pid = child.pid;
+    const std::string& processGroup = child.processGroup;
+    int inFd = child.input, outFd = child.output, resultFd = child.result;
     setNonBlocking(inFd);
     setNonBlocking(outFd);
     setNonBlocking(resultFd);
@@ -336,80 +438,30 @@ ChildResult runChild(const ChildSpec& spec) {
         inFd = -1;
     }
 
-    auto seconds = [](double s) {
-        return std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(s));
-    };
-    const auto deadline = start + seconds(spec.timeoutSeconds);
-    const bool cpuLimited = spec.cpuLimitSeconds > 0;
-    r.cpuLimited = cpuLimited;
-    // Which limit stopped it; none yet.
-    enum class Stop { None, Wall, Cpu } stop = Stop::None;
+    LimitWatch watch(spec, pid);
+    r.cpuLimited = watch.cpuLimited();
     bool exited = false;
-    // After a limit is reached the worker is asked to stop (SIGTERM), and its handler says
-    // on fd 3 what it was doing; after the grace, the whole group is killed. The grace is
-    // wall-clock time, generous enough for a loaded machine to schedule the handler.
-    const auto kStopGrace =
-        seconds(cpuLimited ? std::min(1.0, spec.timeoutSeconds / 4.0) : std::min(0.3, spec.timeoutSeconds / 10.0));
-    auto stopAt = Clock::time_point::max();
-    // The CPU time of the tree is sampled every few polls: reading /proc costs a little.
-    auto nextSample = start;
     struct rusage usage {};
     int status = 0;
-    char buffer[65536];
+    bool outputCut = false;
     auto drain = [&](int& fd, bool isResult) {
-        while (fd >= 0) {
-            const ssize_t n = read(fd, buffer, sizeof buffer);
-            if (n > 0) {
-                if (isResult) {
-                    if (r.result.size() + static_cast<size_t>(n) > spec.maxResultBytes) {
-                        r.resultTruncated = true;
-                    } else {
-                        r.result.append(buffer, static_cast<size_t>(n));
-                    }
-                } else {
-                    r.outputBytes += static_cast<size_t>(n);
-                    if (r.output.size() < spec.maxOutputBytes) {
-                        r.output.append(buffer,
-                                        std::min(static_cast<size_t>(n), spec.maxOutputBytes - r.output.size()));
-                    }
-                }
-                continue;
-            }
-            if (n < 0 && (errno == EAGAIN || errno == EINTR)) return;
-            close(fd);  // end of file, or an error
-            fd = -1;
+        if (isResult) {
+            drainPipe(fd, r.result, spec.maxResultBytes, true, r.resultTruncated, nullptr);
+        } else {
+            drainPipe(fd, r.output, spec.maxOutputBytes, false, outputCut, &r.outputBytes);
         }
     };
     // Until the child exits: feed its stdin, collect its output and its result. A
     // grandchild that keeps the pipes open does not keep the parent waiting: once the
     // child has exited, its whole process group is killed.
-    auto askToStop = [&](Stop why, Clock::time_point now) {
-        // To the group: in a sandbox the worker is a grandchild (sandbox.h).
-        kill(-pid, SIGTERM);
-        stop = why;
-        stopAt = now + kStopGrace;
-    };
-    while (!exited) {
-        const auto now = Clock::now();
-        if (now >= stopAt || now >= deadline) {
-            if (stop == Stop::None) stop = Stop::Wall;
-            break;
-        }
-        if (stop == Stop::None && now >= deadline - kStopGrace) askToStop(Stop::Wall, now);
-        if (cpuLimited && now >= nextSample) {
-            r.cpuSeconds = std::max(r.cpuSeconds, treeCpuSeconds(pid));
-            nextSample = now + std::chrono::milliseconds(40);
-            if (stop == Stop::None && r.cpuSeconds >= spec.cpuLimitSeconds) askToStop(Stop::Cpu, now);
-        }
+    while (!exited && watch.check(r.cpuSeconds)) {
         pollfd fds[3];
         int count = 0;
         if (inFd >= 0) fds[count++] = {inFd, POLLOUT, 0};
         if (outFd >= 0) fds[count++] = {outFd, POLLIN, 0};
         if (resultFd >= 0) fds[count++] = {resultFd, POLLIN, 0};
-        const long long left =
-            std::chrono::duration_cast<std::chrono::milliseconds>(std::min(deadline, stopAt) - now).count() + 1;
         // Wake at least every 20 ms to notice the child's exit.
-        poll(fds, static_cast<nfds_t>(count), static_cast<int>(std::min(left, 20LL)));
+        poll(fds, static_cast<nfds_t>(count), watch.pollMilliseconds());
         for (int i = 0; i < count; ++i) {
             if (!fds[i].revents) continue;
             if (fds[i].fd == inFd) {
@@ -466,9 +518,9 @@ ChildResult runChild(const ChildSpec& spec) {
     }
     r.seconds = std::chrono::duration<double>(Clock::now() - start).count();
     recordTiming();
-    if (stop == Stop::Cpu) {
+    if (watch.stop() == LimitWatch::Stop::Cpu) {
         r.outcome = ChildResult::Outcome::CpuLimit;
-    } else if (stop == Stop::Wall) {
+    } else if (watch.stop() == LimitWatch::Stop::Wall) {
         r.outcome = ChildResult::Outcome::TimedOut;
     } else if (WIFSIGNALED(status)) {
         r.outcome = ChildResult::Outcome::Signaled;

@@ -2,8 +2,10 @@
 // Running one test in a child process: the parent alone scores and writes results;
 // whatever the child does (crash, abort, loop, flood its output, exit early) it can
 // only cost its own test.
+#include <chrono>
 #include <string>
 #include <sys/types.h>
+#include <time.h>
 #include <vector>
 
 namespace cg::grader {
@@ -75,6 +77,24 @@ struct ChildResult {
 
 ChildResult runChild(const ChildSpec& spec);
 
+// A child started, behind spec's walls and limits, and not yet waited for: what
+// runChild does first, and what a persistent worker is made with (worker/pool.h).
+struct StartedChild {
+    pid_t pid = -1;       // -1: it did not start (error says why)
+    int input = -1;       // the parent's end of its stdin: a pipe, or a socket (socketInput)
+    int output = -1;      // its stdout and stderr (-1 with spec.outputFile)
+    int result = -1;      // its fd 3 (-1 with socketInput or spec.outputFile)
+    std::string processGroup;  // its pids cgroup, for Sandbox::removeProcessGroup
+    std::string error;
+    double forked = 0.0;  // CLOCK_MONOTONIC right before the fork
+    volatile double* execAt = nullptr;  // where the child stamps its execve (ChildTiming::exec)
+    double execTime() const;
+    void releaseExecPage();
+};
+// socketInput: stdin is a Unix stream socket (both ways; file descriptors can travel
+// on it) and fd 3 is closed.
+StartedChild startChild(const ChildSpec& spec, bool socketInput);
+
 // The whole of a small file of /proc or /sys, read with plain system calls ("" when it
 // is gone or unreadable).
 std::string readProcFile(const char* path);
@@ -82,6 +102,44 @@ std::string readProcFile(const char* path);
 // CPU seconds used so far by `root`, its threads and every descendant still alive (and
 // those they have waited for), read from /proc; 0 when it is gone.
 double treeCpuSeconds(pid_t root);
+
+// The time limits of a running child, as runChild and the persistent workers
+// (worker/pool.h) keep them: the CPU time of the tree under `group` (less `cpuBefore`)
+// against spec.cpuLimitSeconds, sampled every 40 ms, and the wall clock against
+// spec.timeoutSeconds. At a limit the group is asked to stop (SIGTERM: the worker's
+// handler says on fd 3 where it was) and given a grace, wall-clock time generous enough
+// for a loaded machine to schedule the handler.
+class LimitWatch {
+public:
+    enum class Stop { None, Wall, Cpu };
+    LimitWatch(const ChildSpec& spec, pid_t group, double cpuBefore = 0.0);
+    // Samples and acts; false once the wait is over (the grace or the deadline passed).
+    // `cpuSeconds` keeps the largest CPU time seen.
+    bool check(double& cpuSeconds);
+    int pollMilliseconds() const;  // how long the next poll may wait: at most 20 ms
+    Stop stop() const { return stop_; }
+    bool cpuLimited() const { return cpuLimit_ > 0; }
+
+private:
+    using Clock = std::chrono::steady_clock;
+    void askToStop(Stop why, Clock::time_point now);
+    pid_t group_;
+    double cpuBefore_, cpuLimit_;
+    Clock::time_point deadline_, stopAt_ = Clock::time_point::max(), nextSample_;
+    Clock::duration grace_;
+    Stop stop_ = Stop::None;
+};
+
+// The clock's time in seconds (CLOCK_MONOTONIC, CLOCK_THREAD_CPUTIME_ID, ...);
+// async-signal-safe, so a child may read it between fork and exec.
+double clockSeconds(clockid_t clock);
+void setNonBlocking(int fd);  // -1: nothing
+// Reads what a non-blocking pipe holds now into `into`, at most `cap` bytes kept
+// (`whole`: a read that would pass the cap is dropped whole, as for a result, which is
+// then unusable; else the start is kept, as for output); `truncated` when anything was
+// left out, `counted` (if any) adds every byte read. Closes fd (and sets it to -1) at
+// its end.
+void drainPipe(int& fd, std::string& into, size_t cap, bool whole, bool& truncated, size_t* counted);
 
 // "SIGSEGV (segmentation fault)".
 std::string signalName(int signal);

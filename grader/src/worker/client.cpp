@@ -4,6 +4,7 @@
 #include "cg/fit.h"
 #include "cg/gl/shader.h"
 #include "common/text.h"
+#include "worker/pool.h"
 
 #include <algorithm>
 #include <cmath>
@@ -106,12 +107,28 @@ WorkerRun runWorker(nlohmann::json request, std::string&& payload, const RubricT
     spec.sandbox = options.sandbox.get();
     // No shader cache: the worker may write nothing, and grading must not depend on one.
     spec.environment.push_back("MESA_SHADER_CACHE_DISABLE=true");
+    // llvmpipe without LLVM's optimization passes: a grading's draws are small, and the
+    // passes cost more than they save (the GL tests of the solutions: 6.2 s against 4.6 s
+    // with them off, -j 1), with the same values and images bit for bit
+    // (bench/same_results.py on the solutions, the stubs and the seeded bugs).
+    spec.environment.push_back("GALLIVM_PERF=nopt");
     WorkerRun run;
     // A worker whose sandbox could not be set up for want of a process slot (EAGAIN,
     // errno 11: the machine is full, perhaps of another grading's fork bomb) never ran
     // student code: it is tried again, and only then reported as the grader's failure.
+    const std::string persistent =
+        options.pool ? options.pool->kindFor(request.value("kind", ""), request.value("language", "cpp"),
+                                             request.value("path", "gl"))
+                     : std::string();
+    // What the test compiles, for the GL worker that has its programs already.
+    std::set<std::string> functions;
+    if (request.contains("batches") && request["batches"].is_array()) {
+        for (const nlohmann::json& b : request["batches"]) functions.insert(b.value("function", ""));
+    }
+    std::string affinity = request.value("kind", "") == "image" ? "images" : "";
+    for (const std::string& f : functions) affinity += (affinity.empty() ? "" : " ") + f;
     for (int attempt = 0;; ++attempt) {
-        run.child = runChild(spec);
+        run.child = persistent.empty() ? runChild(spec) : options.pool->run(persistent, spec, affinity);
         const bool eagain = run.child.outcome == ChildResult::Outcome::Exited && run.child.exitCode == 126 &&
                             run.child.output.rfind("cg-grade: cannot set up the sandbox: ", 0) == 0 &&
                             run.child.output.find("(errno 11)") != std::string::npos;

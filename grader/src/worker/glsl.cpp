@@ -113,7 +113,7 @@ std::vector<float> evaluateGlsl(const Probe& probe, const float* inputs, size_t 
     }
     glDeleteVertexArrays(1, &vao);
     glDeleteTextures(1, &texture);
-    glDeleteProgram(program);
+    gl::releaseProgram(program);
     return out;
 }
 

@@ -112,10 +112,22 @@ float cgIn(int k) {
 )";
 }
 
+namespace {
+// The rows of a probe's textures, rounded up to a power of two: llvmpipe makes the
+// machine code of a shader per kind of texture it reads and writes, power-of-two sizes or
+// not among them, so that with every size a power of two a kept program (the persistent
+// GL worker, cg::gl::keepPrograms) is not compiled again for the next test's count.
+int powerOfTwoRows(size_t rows) {
+    int rounded = 1;
+    while (static_cast<size_t>(rounded) < rows) rounded *= 2;
+    return rounded;
+}
+}  // namespace
+
 unsigned uploadGlslInputs(const float* values, size_t floats) {
     // 4 floats a texel, rows of kGlslTextureWidth texels.
     const size_t texels = std::max<size_t>((floats + 3) / 4, 1);
-    const int rows = static_cast<int>((texels + kGlslTextureWidth - 1) / kGlslTextureWidth);
+    const int rows = powerOfTwoRows((texels + kGlslTextureWidth - 1) / kGlslTextureWidth);
     std::vector<float> padded(static_cast<size_t>(rows) * kGlslTextureWidth * 4, 0.0f);
     std::copy(values, values + floats, padded.begin());
     GLuint texture = 0;
@@ -130,7 +142,7 @@ unsigned uploadGlslInputs(const float* values, size_t floats) {
 
 GlslTarget makeGlslTarget(size_t count) {
     GlslTarget t;
-    t.height = static_cast<int>((count + kGlslTargetWidth - 1) / kGlslTargetWidth);
+    t.height = powerOfTwoRows((count + kGlslTargetWidth - 1) / kGlslTargetWidth);
     glGenTextures(1, &t.colour);
     glBindTexture(GL_TEXTURE_2D, t.colour);
     glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA32F, kGlslTargetWidth, t.height, 0, GL_RGBA, GL_FLOAT, nullptr);
@@ -212,7 +224,7 @@ struct StageRun {
         if (vertices) glDeleteBuffers(1, &vertices);
         if (vao) glDeleteVertexArrays(1, &vao);
         if (texture) glDeleteTextures(1, &texture);
-        if (program) glDeleteProgram(program);
+        gl::releaseProgram(program);
     }
 };
 

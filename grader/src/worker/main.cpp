@@ -1,17 +1,27 @@
-// cg-grade-worker: runs ONE test of a course module and sends the raw results (function
-// values, or a rendered image) back to cg-grade on fd 3. It is the only program that
-// runs student code while grading, always in a child process of cg-grade, which
-// alone compares and scores. Not meant to be started by hand.
+// cg-grade-worker: runs the tests of a course module and sends the raw results
+// (function values, or a rendered image) back to cg-grade on fd 3. It is the only
+// program that runs student code while grading, always in a child process of cg-grade,
+// which alone compares and scores. Not meant to be started by hand.
 //
-// stdin: the request (JSON). fd 3: the response (grader/src/worker/protocol.h).
+// With no arguments it runs ONE test: stdin the request (JSON), fd 3 the response
+// (grader/src/worker/protocol.h). With `--serve cpp` or `--serve gl` it is a persistent
+// worker (worker/pool.h) that runs one test after another, each request arriving on the
+// socket that is its stdin with that test's own output and result pipes:
+//   cpp: forks a child per test, which loads the module and runs it; this process never
+//        loads student code, and after each test kills whatever the child left behind;
+//   gl:  runs the GLSL tests itself on one GL context kept for them all, its programs
+//        compiled once (cg::gl::keepPrograms); it loads no course module (the GL path
+//        runs none of its C++).
 #include "cg/course.h"
 #include "cg/fit.h"
 #include "cg/gl/context.h"
+#include "cg/gl/renderer.h"
 #include "cg/gl/shader.h"
 #include "cg/render.h"
 #include "cg/scene.h"
 #include "kinds/kinds.h"
 #include "probes/probes.h"
+#include "worker/child.h"
 #include "worker/protocol.h"
 #include "worker/glsl.h"
 
@@ -19,13 +29,20 @@
 #include <cstdint>
 #include <cstdio>
 #include <cstring>
+#include <optional>
+#include <cerrno>
 #include <fcntl.h>
+#include <sys/prctl.h>
+#include <sys/resource.h>
+#include <sys/socket.h>
+#include <sys/wait.h>
 #include <time.h>
 #include <ucontext.h>
 #include <unistd.h>
 
 namespace {
 
+using cg::grader::clockSeconds;
 using cg::grader::kResultFd;
 
 // Where the worker is, for the signal handlers (read in a handler: plain atomics).
@@ -107,16 +124,12 @@ void installHandlers() {
 // Where a test's time goes (protocol.h, "timing"): the monotonic clock, which cg-grade
 // reads too, and this process's CPU time (all its threads), at each stage's end. For
 // the bench alone (bench/test_cost.sh); the grading never reads them.
-double clockSeconds(clockid_t clock) {
-    timespec t{};
-    clock_gettime(clock, &t);
-    return static_cast<double>(t.tv_sec) + static_cast<double>(t.tv_nsec) * 1e-9;
-}
-
 nlohmann::json& timeline() {
     static nlohmann::json marks = nlohmann::json::array();
     return marks;
 }
+
+cg::gl::CompileTime gCompileAtStart;  // compileTimeSoFar() when this test began
 
 void mark(const char* what) {
     timeline().push_back({what, clockSeconds(CLOCK_MONOTONIC), clockSeconds(CLOCK_PROCESS_CPUTIME_ID)});
@@ -127,7 +140,9 @@ void respond(const nlohmann::json& answer, const std::string& payload = "") {
     nlohmann::json header = answer;
     const cg::gl::CompileTime compile = cg::gl::compileTimeSoFar();
     header["timing"] = {{"marks", timeline()},
-                        {"shader_compile", {compile.wallSeconds, compile.cpuSeconds, compile.programs}}};
+                        {"shader_compile", {compile.wallSeconds - gCompileAtStart.wallSeconds,
+                                            compile.cpuSeconds - gCompileAtStart.cpuSeconds,
+                                            compile.programs - gCompileAtStart.programs}}};
     const std::string bytes = cg::grader::encodeResponse(header, payload);
     size_t done = 0;
     while (done < bytes.size()) {
@@ -146,8 +161,35 @@ nlohmann::json todoJson(const std::vector<cg::TodoHit>& hits) {
     return list;
 }
 
+// Each stage's start is the previous one's end: "loading the scene", "creating the GL
+// context", "rendering" or "rendering (software)".
+void setStage(const char* stage) {
+    mark(stage);
+    gStage = stage;
+}
+
+// --serve gl: the context made at the first GL test, kept for every test after it.
+bool gServeGl = false;
+std::unique_ptr<cg::gl::OffscreenContext> gKeptContext;
+
+// The GL context of this test: the kept one (made now if it is the first), or one of
+// its own in `own`. Throws NoHeadlessGL.
+cg::gl::OffscreenContext& glContext(const nlohmann::json& request, std::unique_ptr<cg::gl::OffscreenContext>& own) {
+    if (gServeGl && gKeptContext) return *gKeptContext;
+    setStage("creating the GL context");
+    auto context = cg::gl::OffscreenContext::create(cg::gl::parseBackend(request.value("backend", "auto")));
+    mark("context created");
+    if (!gServeGl) return *(own = std::move(context));
+    return *(gKeptContext = std::move(context));
+}
+
+// The C++ CG_TODOs reached: none where no module is loaded (the GL worker).
+std::vector<cg::TodoHit> moduleTodos(const cg::CourseModule* module) {
+    return module ? module->todos() : std::vector<cg::TodoHit>();
+}
+
 // Every batch: a contract function at its inputs, in C++ or in the module's GLSL.
-int runNumeric(const nlohmann::json& request, const std::vector<float>& payload, const cg::CourseModule& module) {
+int runNumeric(const nlohmann::json& request, const std::vector<float>& payload, const cg::CourseModule* module) {
     const std::string language = request.value("language", "cpp");
     struct Job {
         const cg::grader::Probe* probe;
@@ -169,15 +211,14 @@ int runNumeric(const nlohmann::json& request, const std::vector<float>& payload,
     nlohmann::json header = {{"status", "ok"}};
     std::vector<cg::TodoHit> glslTodos;
     if (language == "glsl") {
-        gStage = "creating the GL context";
-        std::unique_ptr<cg::gl::OffscreenContext> context;
+        std::unique_ptr<cg::gl::OffscreenContext> own;
+        cg::gl::OffscreenContext* context = nullptr;
         try {
-            context = cg::gl::OffscreenContext::create(cg::gl::parseBackend(request.value("backend", "auto")));
+            context = &glContext(request, own);
         } catch (const cg::gl::NoHeadlessGL& e) {
             respond({{"status", "skipped"}, {"message", std::string("no headless GL on this machine: ") + e.what()}});
             return 0;
         }
-        mark("context created");
         const cg::gl::ShaderLibrary library(request.at("shaders").get<cg::gl::ShaderSearch>());
         for (size_t b = 0; b < jobs.size(); ++b) {
             gBatch = static_cast<std::sig_atomic_t>(b);
@@ -194,6 +235,7 @@ int runNumeric(const nlohmann::json& request, const std::vector<float>& payload,
         }
         header["renderer"] = context->description();
     } else {
+        if (!module) throw std::runtime_error("a C++ test reached the GL worker");
         gStage = "evaluating";
         for (size_t b = 0; b < jobs.size(); ++b) {
             const cg::grader::Probe& probe = *jobs[b].probe;
@@ -203,7 +245,7 @@ int runNumeric(const nlohmann::json& request, const std::vector<float>& payload,
             gBatch = static_cast<std::sig_atomic_t>(b);
             for (size_t i = 0; i < count; ++i) {
                 gIndex = static_cast<std::sig_atomic_t>(i);
-                probe.evaluate(module.api(), jobs[b].inputs + i * width, values.data() + i * probe.outputWidth);
+                probe.evaluate(module->api(), jobs[b].inputs + i * width, values.data() + i * probe.outputWidth);
             }
             out.append(reinterpret_cast<const char*>(values.data()), values.size() * sizeof(float));
         }
@@ -211,23 +253,16 @@ int runNumeric(const nlohmann::json& request, const std::vector<float>& payload,
     gBatch = -1;
     gIndex = -1;
     gStage = "reporting";
-    std::vector<cg::TodoHit> todos = module.todos();
+    std::vector<cg::TodoHit> todos = moduleTodos(module);
     todos.insert(todos.end(), glslTodos.begin(), glslTodos.end());
     header["todos"] = todoJson(todos);
     respond(header, out);
     return 0;
 }
 
-// Each stage's start is the previous one's end: "loading the scene", "creating the GL
-// context", "rendering" or "rendering (software)".
-void setStage(const char* stage) {
-    mark(stage);
-    gStage = stage;
-}
-
 // A scene rendered on the path the request names, sent back as raw floats with the
 // CG_TODOs the run reached.
-int runImage(const nlohmann::json& request, const cg::CourseModule& module) {
+int runImage(const nlohmann::json& request, const cg::CourseModule* module) {
     cg::RenderSettings settings;
     settings.path = request.value("path", "gl") == "software" ? cg::RenderPath::Software : cg::RenderPath::GL;
     settings.onStage = setStage;
@@ -239,13 +274,28 @@ int runImage(const nlohmann::json& request, const cg::CourseModule& module) {
     const cg::Scene scene = cg::loadScene(request.at("scene").get<std::string>());
     cg::RenderResult result;
     try {
-        result = cg::renderScene(scene, module, settings);
+        if (settings.path == cg::RenderPath::GL && gServeGl) {
+            // What renderScene does, on the kept context and with no module.
+            std::unique_ptr<cg::gl::OffscreenContext> own;
+            cg::gl::OffscreenContext& context = glContext(request, own);
+            const cg::Frame frame = cg::makeFrame(scene);
+            cg::gl::RendererOptions options;
+            options.specialize = settings.specialize;
+            cg::gl::SceneRenderer renderer(cg::gl::ShaderLibrary(settings.shaders), options);
+            setStage("rendering");
+            result.image = renderer.render(frame);
+            result.device = context.description();
+            result.todos = renderer.todos();
+        } else {
+            if (!module) throw std::runtime_error("a software render reached the GL worker");
+            result = cg::renderScene(scene, *module, settings);
+        }
     } catch (const cg::gl::NoHeadlessGL& e) {
         respond({{"status", "skipped"}, {"message", std::string("no headless GL on this machine: ") + e.what()}});
         return 0;
     } catch (const cg::gl::ShaderError& e) {
         respond({{"status", "failed"}, {"summary", "the shaders do not compile or link"}, {"message", e.what()},
-                 {"todos", todoJson(module.todos())}});
+                 {"todos", todoJson(moduleTodos(module))}});
         return 0;
     }
     gStage = "reporting";
@@ -290,39 +340,29 @@ int runFit(const nlohmann::json& request, const cg::CourseModule& module) {
     return 0;
 }
 
-}  // namespace
-
-int main() {
-    mark("main");
-    installHandlers();
-    // The request: a JSON line, then binary inputs of the size it announces, read
-    // straight into their buffer.
-    std::string text;
-    {
-        char c;
-        while (read(0, &c, 1) == 1 && c != '\n') text += c;
-    }
+// One test: its request line and payload. The module is loaded here, except in the GL
+// worker, whose tests run none of its C++. Returns the status a one-test worker exits with.
+int runTest(const std::string& text, const std::vector<float>& payload) {
     try {
         const nlohmann::json request = nlohmann::json::parse(text);
-        const size_t bytes = request.value("payload_bytes", static_cast<size_t>(0));
-        std::vector<float> payload(bytes / sizeof(float));
-        char* into = reinterpret_cast<char*>(payload.data());
-        for (size_t done = 0; done < payload.size() * sizeof(float);) {
-            const ssize_t n = read(0, into + done, payload.size() * sizeof(float) - done);
-            if (n <= 0) throw std::runtime_error("the request is cut short");
-            done += static_cast<size_t>(n);
+        if (request.value("payload_bytes", static_cast<size_t>(0)) != payload.size() * sizeof(float)) {
+            throw std::runtime_error("the request is cut short");
         }
-        // Student code gets no stdin.
-        const int devnull = open("/dev/null", O_RDONLY);
-        if (devnull >= 0) dup2(devnull, 0);
         mark("request read");
-        gStage = "loading the course module";
-        const cg::CourseModule module = cg::CourseModule::load(request.at("module").get<std::string>());
-        mark("module loaded");
+        std::optional<cg::CourseModule> module;
+        if (!gServeGl) {
+            gStage = "loading the course module";
+            module.emplace(cg::CourseModule::load(request.at("module").get<std::string>()));
+            mark("module loaded");
+        }
+        const cg::CourseModule* loaded = module ? &*module : nullptr;
         const std::string kind = request.at("kind").get<std::string>();
-        if (kind == "numeric") return runNumeric(request, payload, module);
-        if (kind == "image") return runImage(request, module);
-        if (kind == "fit") return runFit(request, module);
+        if (kind == "numeric") return runNumeric(request, payload, loaded);
+        if (kind == "image") return runImage(request, loaded);
+        if (kind == "fit") {
+            if (!loaded) throw std::runtime_error("a fit reached the GL worker");
+            return runFit(request, *loaded);
+        }
         respond({{"status", "error"}, {"message", "unknown request kind " + kind}});
         return 2;
     } catch (const std::exception& e) {
@@ -343,4 +383,250 @@ int main() {
                  {"message", "an exception that is not a std::exception (throw of a plain value?)"}});
         return 2;
     }
+}
+
+// The request's JSON line, then the payload it announces, split.
+bool splitRequest(const std::string& input, std::string& text, std::vector<float>& payload) {
+    const size_t end = input.find('\n');
+    if (end == std::string::npos) return false;
+    text = input.substr(0, end);
+    const size_t bytes = input.size() - end - 1;
+    payload.assign(bytes / sizeof(float), 0.0f);
+    if (bytes) std::memcpy(payload.data(), input.data() + end + 1, payload.size() * sizeof(float));
+    return true;
+}
+
+// A fresh start for each test of a persistent worker: its stage marks and where it is.
+void beginTest() {
+    timeline() = nlohmann::json::array();
+    mark("main");
+    gBatch = -1;
+    gIndex = -1;
+    gStage = "starting";
+    gCompileAtStart = cg::gl::compileTimeSoFar();
+}
+
+double cpuSeconds(const rusage& usage) {
+    return static_cast<double>(usage.ru_utime.tv_sec + usage.ru_stime.tv_sec) +
+           static_cast<double>(usage.ru_utime.tv_usec + usage.ru_stime.tv_usec) * 1e-6;
+}
+
+double selfCpuSeconds() {
+    rusage usage{};
+    getrusage(RUSAGE_SELF, &usage);
+    return cpuSeconds(usage);
+}
+
+// The kernel's backstop for one test (cg-grade measures the real limit): RLIMIT_CPU's
+// soft limit `seconds` past what this process has used so far (0: none).
+void limitCpu(double seconds) {
+    rlimit limit{};
+    getrlimit(RLIMIT_CPU, &limit);
+    if (seconds <= 0) {
+        limit.rlim_cur = limit.rlim_max;
+    } else {
+        const rlim_t wanted = static_cast<rlim_t>(selfCpuSeconds() + seconds + 0.999);
+        limit.rlim_cur = limit.rlim_max == RLIM_INFINITY ? wanted : std::min(wanted, limit.rlim_max);
+    }
+    setrlimit(RLIMIT_CPU, &limit);
+}
+
+// A persistent worker's request (worker/pool.h): a control line {"bytes": N,
+// "cpu_backstop": s} with the test's output and result pipes attached, then N bytes: the
+// one-test request (its JSON line and payload). False at the end of the socket.
+bool receive(int socket, std::string& input, int fds[2], double& backstop) {
+    fds[0] = fds[1] = -1;
+    std::string line;
+    size_t end = std::string::npos;
+    while (end == std::string::npos) {
+        char buffer[4096];
+        iovec io{buffer, sizeof buffer};
+        alignas(cmsghdr) char control[CMSG_SPACE(2 * sizeof(int))];
+        msghdr message{};
+        message.msg_iov = &io;
+        message.msg_iovlen = 1;
+        message.msg_control = control;
+        message.msg_controllen = sizeof control;
+        const ssize_t n = recvmsg(socket, &message, MSG_CMSG_CLOEXEC);
+        if (n < 0 && errno == EINTR) continue;
+        if (n <= 0) return false;
+        for (cmsghdr* c = CMSG_FIRSTHDR(&message); c; c = CMSG_NXTHDR(&message, c)) {
+            if (c->cmsg_level != SOL_SOCKET || c->cmsg_type != SCM_RIGHTS) continue;
+            const size_t count = (c->cmsg_len - CMSG_LEN(0)) / sizeof(int);
+            for (size_t k = 0; k < count; ++k) {
+                int fd;
+                std::memcpy(&fd, CMSG_DATA(c) + k * sizeof(int), sizeof fd);
+                if (k < 2 && fds[k] < 0) {
+                    fds[k] = fd;
+                } else {
+                    close(fd);
+                }
+            }
+        }
+        line.append(buffer, static_cast<size_t>(n));
+        end = line.find('\n');
+    }
+    const nlohmann::json control = nlohmann::json::parse(line.substr(0, end));
+    const size_t bytes = control.at("bytes").get<size_t>();
+    backstop = control.value("cpu_backstop", 0.0);
+    input = line.substr(end + 1);
+    if (input.size() > bytes) return false;
+    input.resize(bytes);
+    for (size_t done = line.size() - end - 1; done < bytes;) {
+        const ssize_t n = read(socket, input.data() + done, bytes - done);
+        if (n < 0 && errno == EINTR) continue;
+        if (n <= 0) return false;
+        done += static_cast<size_t>(n);
+    }
+    return fds[0] >= 0 && fds[1] >= 0;
+}
+
+void reply(int socket, const nlohmann::json& answer) {
+    const std::string line = answer.dump() + "\n";
+    for (size_t done = 0; done < line.size();) {
+        const ssize_t n = write(socket, line.data() + done, line.size() - done);
+        if (n < 0 && errno == EINTR) continue;
+        if (n <= 0) return;
+        done += static_cast<size_t>(n);
+    }
+}
+
+// The test's own pipes as stdout, stderr and fd 3 (a forked test's, or the GL worker's
+// for the length of a test).
+void useTestPipes(const int fds[2]) {
+    dup2(fds[0], 1);
+    dup2(fds[0], 2);
+    dup2(fds[1], kResultFd);
+    for (int k = 0; k < 2; ++k) {
+        if (fds[k] > kResultFd) close(fds[k]);
+    }
+}
+
+// Everything left in this PID namespace but its init and this process: what a forked
+// test started (it may have left its process group), killed and reaped, so that nothing
+// of one test lives on into the next. Only as the namespace's second process, which the
+// sandbox makes the worker (sandbox.h): anywhere else kill(-1) reaches other processes.
+void sweepNamespace() {
+    if (getpid() != 2) return;
+    for (;;) {
+        kill(-1, SIGKILL);
+        const pid_t reaped = waitpid(-1, nullptr, WNOHANG);
+        if (reaped < 0 && errno == ECHILD) return;
+        if (reaped == 0) usleep(200);
+    }
+}
+
+// --serve: one test after another, until cg-grade closes the socket.
+int serve(bool gl) {
+    gServeGl = gl;
+    if (gl) cg::gl::keepPrograms(true);
+    // The socket out of the way; stdin and, between tests, fd 3 on /dev/null (a test's
+    // pipes are received as the lowest free numbers, which must not be 0 to 3).
+    const int socket = fcntl(0, F_DUPFD_CLOEXEC, 10);
+    const int opened = open("/dev/null", O_RDWR | O_CLOEXEC);
+    const int devnull = fcntl(opened, F_DUPFD_CLOEXEC, 10);  // not 3, which it overwrites
+    close(opened);
+    dup2(devnull, 0);
+    dup2(devnull, kResultFd);
+    const int output = fcntl(1, F_DUPFD_CLOEXEC, 10);  // this worker's own stdout and stderr
+    // Not dumpable: a forked test cannot ptrace this process or open its /proc files.
+    prctl(PR_SET_DUMPABLE, 0);
+    if (!gl) {
+        // What a test forks and leaves becomes this process's to reap and sweep.
+        prctl(PR_SET_CHILD_SUBREAPER, 1);
+        // cg-grade's SIGTERM at a time limit is for the test, which says where it was.
+        signal(SIGTERM, SIG_IGN);
+    }
+    for (;;) {
+        std::string input;
+        int fds[2];
+        double backstop = 0.0;
+        if (!receive(socket, input, fds, backstop)) return 0;
+        std::string text;
+        std::vector<float> payload;
+        splitRequest(input, text, payload);
+        std::string().swap(input);
+        if (gl) {
+            beginTest();
+            useTestPipes(fds);
+            const double cpuBefore = selfCpuSeconds();
+            limitCpu(backstop);
+            const int status = runTest(text, payload);
+            std::fflush(stdout);
+            std::fflush(stderr);
+            // The test's pipes closed before the answer, so that cg-grade reads them to
+            // their end at once.
+            dup2(devnull, kResultFd);
+            dup2(output, 1);
+            dup2(output, 2);
+            limitCpu(0);
+            reply(socket, {{"exit", status}, {"cpu", selfCpuSeconds() - cpuBefore}});
+            continue;
+        }
+        const pid_t test = fork();
+        if (test == 0) {
+            close(socket);
+            close(output);
+            useTestPipes(fds);
+            prctl(PR_SET_CHILD_SUBREAPER, 0);
+            prctl(PR_SET_DUMPABLE, 1);
+            installHandlers();
+            limitCpu(backstop);
+            beginTest();
+            // exit, not _exit: as a one-test worker, the module's static destructors run
+            // (a crash there is the test's) and its buffered output is flushed.
+            std::exit(runTest(text, payload));
+        }
+        for (int fd : fds) close(fd);
+        if (test < 0) {
+            reply(socket, {{"error", std::string("fork: ") + std::strerror(errno)}});
+            continue;
+        }
+        int status = 0;
+        rusage usage{};
+        while (wait4(test, &status, 0, &usage) < 0 && errno == EINTR) {
+        }
+        sweepNamespace();
+        nlohmann::json answer = {{"cpu", cpuSeconds(usage)}};
+        if (WIFSIGNALED(status)) {
+            answer["signal"] = WTERMSIG(status);
+        } else {
+            answer["exit"] = WEXITSTATUS(status);
+        }
+        reply(socket, answer);
+    }
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+    installHandlers();
+    if (argc == 3 && std::strcmp(argv[1], "--serve") == 0) return serve(std::strcmp(argv[2], "gl") == 0);
+    mark("main");
+    // The request: a JSON line, then binary inputs of the size it announces, read
+    // straight into their buffer.
+    std::string text;
+    {
+        char c;
+        while (read(0, &c, 1) == 1 && c != '\n') text += c;
+    }
+    std::vector<float> payload;
+    try {
+        const size_t bytes = nlohmann::json::parse(text).value("payload_bytes", static_cast<size_t>(0));
+        payload.resize(bytes / sizeof(float));
+    } catch (const std::exception&) {
+        // runTest reports the malformed request.
+    }
+    char* into = reinterpret_cast<char*>(payload.data());
+    size_t done = 0;
+    while (done < payload.size() * sizeof(float)) {
+        const ssize_t n = read(0, into + done, payload.size() * sizeof(float) - done);
+        if (n <= 0) break;
+        done += static_cast<size_t>(n);
+    }
+    if (done < payload.size() * sizeof(float)) payload.resize(done / sizeof(float));  // cut short: runTest says so
+    // Student code gets no stdin.
+    const int devnull = open("/dev/null", O_RDONLY);
+    if (devnull >= 0) dup2(devnull, 0);
+    return runTest(text, payload);
 }

@@ -113,8 +113,18 @@ private:
 };
 
 // Compiles and links a program (needs a current GL context); throws ShaderError with
-// the mapped log. Returns the GL program name.
+// the mapped log. Returns the GL program name. Free it with releaseProgram.
 unsigned compileProgram(const ShaderSource& vertex, const ShaderSource& fragment);
+// Deletes a program of compileProgram, unless programs are kept.
+void releaseProgram(unsigned program);
+
+// Keeps every program compileProgram links, by its two sources, for as long as the
+// current context lives (for one that is never destroyed: the grader's persistent GL
+// worker, which runs many tests of one submission on one context). A program asked for
+// again is the same GL program, so llvmpipe's machine code for it is made once; its
+// uniforms are set back to zero, as in a program just linked, so that nothing of the
+// test before shows. Off by default.
+void keepPrograms(bool on);
 
 // Time spent in compileProgram by this process so far: wall and process CPU seconds,
 // and the programs compiled (the grader's worker reports it as a test's shader-compile

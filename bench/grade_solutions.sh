@@ -4,7 +4,9 @@
 # it waited for). The load is K busy loops per core (bash `while :; do :; done`, which
 # never sleeps: the worst neighbour a grading gets, as on a shared CI runner or beside a
 # class batch). With --before OLD, an older build's cg-grade is graded alternately with
-# this one in the same run, so that both see the same machine.
+# this one in the same run, so that both see the same machine; --before per-test grades
+# this build with --worker-per-test as "before" (a worker started for each test, as
+# before the persistent workers of grader/src/worker/pool.h).
 #
 #   bench/grade_solutions.sh [BUILD] [--rounds N] [--load K] [--jobs J] [--before OLD] [--no-load]
 #                            [--only IDS]
@@ -35,6 +37,7 @@ while [[ $# -gt 0 ]]; do
   esac
 done
 for b in "$build" ${before:+"$before"}; do
+  [[ "$b" == per-test ]] && continue
   [[ -x "$b/bin/cg-grade" ]] || { echo "grade_solutions: $b/bin/cg-grade is missing; build first" >&2; exit 2; }
 done
 exec python3 - "$build" "$before" "$rounds" "$load" "$jobs" "$only" <<'PY'
@@ -47,7 +50,9 @@ sides = [("before", before), ("after", build)] if before else [("after", build)]
 def grade(side, folder, tag):
     """One full grading: (wall s, CPU s, score, top)."""
     report = os.path.join(work, f"{side}-{tag}")
-    args = [os.path.join(folder, "bin/cg-grade"), "--no-colour", "--impl", "solution", "--report-dir", report]
+    perTest = folder == "per-test"
+    args = [os.path.join(build if perTest else folder, "bin/cg-grade"), "--no-colour", "--impl", "solution",
+            "--report-dir", report] + (["--worker-per-test"] if perTest else [])
     if jobs:
         args += ["--jobs", jobs]
     if only:

@@ -72,26 +72,39 @@ def parts_of(line):
         cpu["parent poll"] += run["parent_cpu"] - run["spawn_cpu"]
         wall["spawn"] += run["forked"] - run["started"]
         w = run.get("worker")
-        if not w or not run["exec"]:
+        if not w or not w.get("marks"):
             # No marks (a crash, an old worker): all of it counts as work.
             wall["work"] += run["reaped"] - run["forked"]
             cpu["work"] += run["child_cpu"]
             continue
         marks = {name: (t, c) for name, t, c in w["marks"]}
         order = [m[0] for m in w["marks"]]
-        wall["sandbox"] += run["exec"] - run["forked"]
         t_main, c_main = marks["main"]
-        wall["exec to main"] += t_main - run["exec"]
-        cpu["exec to main"] += c_main  # the worker's CPU from its fork to main (the sandbox's share too)
+        if run["exec"]:
+            # A worker started for this test (one per test, or a persistent worker's
+            # first): the sandbox to its exec, then the program's start to main.
+            wall["sandbox"] += run["exec"] - run["forked"]
+            wall["exec to main"] += t_main - run["exec"]
+            cpu["exec to main"] += c_main  # the worker's CPU from its fork to main (the sandbox's share too)
+            c_base = 0.0
+        else:
+            # A persistent worker's later test (grader/src/worker/pool.h): the hand-over,
+            # from the request sent to the test's start (the cpp worker's fork, or the GL
+            # worker's receive). The GL worker's CPU clock runs on from test to test.
+            wall["exec to main"] += t_main - run["forked"]
+            c_base = c_main
         def span(part, a, b):
             wall[part] += marks[b][0] - marks[a][0]
             cpu[part] += marks[b][1] - marks[a][1]
         span("request read", "main", "request read")
-        span("module load", "request read", "module loaded")
+        loaded = "request read"
+        if "module loaded" in marks:  # the GL worker loads no module
+            span("module load", "request read", "module loaded")
+            loaded = "module loaded"
         compile_wall, compile_cpu = w["shader_compile"][0], w["shader_compile"][1]
         wall["shader compile"] += compile_wall
         cpu["shader compile"] += compile_cpu
-        start_of_work = "module loaded"
+        start_of_work = loaded
         if "loading the scene" in marks:
             after = order[order.index("loading the scene") + 1]
             span("scene load", "loading the scene", after)
@@ -100,14 +113,14 @@ def parts_of(line):
                 span("GL context", "creating the GL context", "rendering")
                 start_of_work = "rendering"
         elif "context created" in marks:
-            span("GL context", "module loaded", "context created")
+            span("GL context", loaded, "context created")
             start_of_work = "context created"
         span("work", start_of_work, "responding")
         wall["work"] -= compile_wall
         cpu["work"] -= compile_cpu
         wall["exit"] += run["reaped"] - marks["responding"][0]
         # The worker's exit, and the sandbox's waiter process (the tree's CPU less the marks').
-        cpu["exit"] += max(0.0, run["child_cpu"] - marks["responding"][1])
+        cpu["exit"] += max(0.0, run["child_cpu"] - (marks["responding"][1] - c_base))
         wall["drain"] += run["ended"] - run["reaped"]
     total_wall = line["ended"] - line["started"]
     wall["compare"] = total_wall - runs_wall
@@ -157,7 +170,8 @@ else:
     print("  spawn: pipes, environment, process group, fork; parent poll: the parent's thread while the\n"
           "  worker runs (polls, /proc samples, reads); sandbox: fork to execve (namespaces, Landlock; its\n"
           "  CPU falls in exec to main's, and its waiter's in exit's);\n"
-          "  exec to main: the dynamic loader and static initializers; exit: the response written, the\n"
+          "  exec to main: the dynamic loader and static initializers, or in a persistent worker's later tests the\n"
+          "  hand-over (the cpp worker's fork, the GL worker's receive); exit: the response written, the\n"
           "  worker's teardown and the parent noticing; drain: its pipes read to their end; compare: the\n"
           "  parent's scoring, reference loading and report images")
 

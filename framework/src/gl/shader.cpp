@@ -533,10 +533,17 @@ void zeroUniforms(GLuint program) {
             case GL_INT_VEC3: case GL_BOOL_VEC3: glUniform3iv(location, n, intZeros.data()); break;
             case GL_INT_VEC4: case GL_BOOL_VEC4: glUniform4iv(location, n, intZeros.data()); break;
             case GL_UNSIGNED_INT: glUniform1uiv(location, n, reinterpret_cast<const GLuint*>(intZeros.data())); break;
+            case GL_UNSIGNED_INT_VEC2: glUniform2uiv(location, n, reinterpret_cast<const GLuint*>(intZeros.data())); break;
+            case GL_UNSIGNED_INT_VEC3: glUniform3uiv(location, n, reinterpret_cast<const GLuint*>(intZeros.data())); break;
+            case GL_UNSIGNED_INT_VEC4: glUniform4uiv(location, n, reinterpret_cast<const GLuint*>(intZeros.data())); break;
             default: glUniform1iv(location, n, intZeros.data()); break;  // int, bool, the samplers
         }
     }
     glUseProgram(static_cast<GLuint>(previous));
+    // A type left out above (a double, say) must not leave an error for the next caller
+    // of glGetError.
+    for (int i = 0; i < 16 && glGetError() != GL_NO_ERROR; ++i) {
+    }
 }
 
 }  // namespace

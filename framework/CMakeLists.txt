@@ -37,6 +37,8 @@ set(CG_GL_BACKEND_RESOLVED "${_resolved}" PARENT_SCOPE)
 
 # Eigen's Levenberg–Marquardt (header-only, Debian: libeigen3-dev) for the BRDF fit, src/fit.cpp.
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+# zlib (Debian: zlib1g-dev) for writePngFast, src/image.cpp: the grader's report images.
+find_package(ZLIB REQUIRED)
 
 add_library(cg STATIC
   src/error.cpp
@@ -76,7 +78,7 @@ target_include_directories(cg PUBLIC
   "${CMAKE_SOURCE_DIR}/assignments/include")
 target_link_libraries(cg
   PUBLIC glm::glm nlohmann_json::nlohmann_json cg_glad
-  PRIVATE tinyobjloader PkgConfig::STB Threads::Threads Eigen3::Eigen ${CMAKE_DL_LIBS})
+  PRIVATE tinyobjloader PkgConfig::STB ZLIB::ZLIB Threads::Threads Eigen3::Eigen ${CMAKE_DL_LIBS})
 target_compile_definitions(cg PRIVATE $<$<BOOL:${CG_WITH_OSMESA}>:CG_WITH_OSMESA=1> $<$<BOOL:${CG_WITH_EGL}>:CG_WITH_EGL=1>)
 if(CG_WITH_OSMESA)
   # Only the header: libOSMesa itself is opened at run time (see context_osmesa.cpp).

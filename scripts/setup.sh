@@ -11,7 +11,7 @@ set -euo pipefail
 packages=(
   build-essential cmake ninja-build pkg-config python3
   libglm-dev libtinyobjloader-dev libstb-dev catch2 nlohmann-json3-dev libcli11-dev
-  python3-glad libosmesa6-dev libegl-dev libglfw3-dev libimgui-dev xvfb xauth libeigen3-dev
+  python3-glad libosmesa6-dev libegl-dev libglfw3-dev libimgui-dev xvfb xauth libeigen3-dev zlib1g-dev
 )
 if [[ "${1:-}" == "--extra" ]]; then
   packages+=(chromium assimp-testmodels clang libclang-rt-14-dev)

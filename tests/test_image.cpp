@@ -236,6 +236,78 @@ TEST_CASE("image: PNG write then read round-trips within 1/255 in encoded space"
     for (size_t i = 0; i < image.pixels.size(); ++i) CHECK(quantized.pixels[i] == back.pixels[i]);
 }
 
+TEST_CASE("image: writePngFast's file reads back as writePng's, and the bytes are writePng's", "[image][png]") {
+    // Noise (filters and deflate find little), flat (long runs), smooth (the filters'
+    // case), out of range and NaN (clamped), one pixel, and a wide odd size.
+    cg::Image flat(64, 48, glm::vec3(0.2f, 0.5f, 0.9f)), smooth(853, 256), odd = cg::test::noiseImage(1, 1, 3);
+    for (int y = 0; y < smooth.height; ++y) {
+        for (int x = 0; x < smooth.width; ++x) smooth.at(x, y) = glm::vec3(x / 853.0f, y / 256.0f, 0.5f * (x + y) / 1109.0f);
+    }
+    cg::Image wild = cg::test::noiseImage(19, 7, 2);
+    wild.at(0, 0) = glm::vec3(-1.0f, 7.0f, std::numeric_limits<float>::quiet_NaN());
+    int n = 0;
+    for (const cg::Image& image : {cg::test::noiseImage(37, 23, 1), flat, smooth, wild, odd}) {
+        INFO("image " << n << ", " << image.width << "x" << image.height);
+        const std::string slow = tempPath("fast-vs-slow-" + std::to_string(n) + ".png");
+        const std::string fast = tempPath("fast-" + std::to_string(n++) + ".png");
+        cg::writePng(image, slow);
+        const cg::SrgbBytes bytes = cg::toSrgbBytes(image);
+        cg::writePngFast(bytes, fast);
+        const cg::Image a = cg::readPng(slow), b = cg::readPng(fast);
+        REQUIRE(a.width == b.width);
+        REQUIRE(a.height == b.height);
+        CHECK(a.pixels == b.pixels);  // decoded sRGB bytes map one-to-one onto these floats
+        CHECK(cg::fromSrgbBytes(bytes).pixels == cg::quantizeLikePng(image).pixels);
+        CHECK(cg::fromSrgbBytes(bytes).pixels == a.pixels);
+        if (image.width == 64) CHECK(readBytes(fast).size() < 1000);  // 9 KB of one colour
+    }
+    SECTION("its errors are writePng's") {
+        const std::string folder = tempPath("fast-folder.png");
+        std::filesystem::create_directories(folder);
+        CHECK_THAT(cg::test::errorOf([&] { cg::writePngFast(cg::toSrgbBytes(flat), folder); }),
+                   StartsWith(folder + ": cannot write: ") && Contains("directory"));
+        const std::string empty = tempPath("fast-empty.png");
+        CHECK_THAT(cg::test::errorOf([&] { cg::writePngFast(cg::SrgbBytes{}, empty); }),
+                   StartsWith(empty + ": ") && Contains("empty image (0x0)"));
+        cg::SrgbBytes broken = cg::toSrgbBytes(flat);
+        broken.rgb.resize(broken.rgb.size() - 3);
+        CHECK_THAT(cg::test::errorOf([&] { cg::writePngFast(broken, empty); }), Contains("holds 3071 pixels"));
+        CHECK_FALSE(std::filesystem::exists(empty));
+        CHECK_THROWS_AS(cg::fromSrgbBytes(broken), cg::Error);
+    }
+}
+
+TEST_CASE("image: readPng hands back the file, and a plain 8-bit RGB file may stand in for writePng's", "[image][png]") {
+    const std::string path = tempPath("plain.png");
+    const cg::Image image = cg::test::noiseImage(9, 5, 4);
+    cg::writePng(image, path);
+    std::vector<unsigned char> bytes;
+    const cg::Image read = cg::readPng(path, bytes);
+    CHECK(bytes == readBytes(path));
+    CHECK(read.pixels == cg::readPng(path).pixels);
+    CHECK(cg::isPlainRgb8Png(bytes));
+    // Rewriting what was read gives the file's pixels again: the copy stands in for it.
+    const std::string again = tempPath("plain-again.png"), copy = tempPath("plain-copy.png");
+    cg::writePng(read, again);
+    cg::writePngFile(bytes, copy);
+    CHECK(readBytes(copy) == bytes);
+    CHECK(cg::readPng(again).pixels == cg::readPng(copy).pixels);
+
+    // Other layouts are decoded and re-encoded instead.
+    CHECK_FALSE(cg::isPlainRgb8Png(encodePng(2, 1, 2, 16, {0, 1000, 65535, 32768, 12345, 54321})));
+    CHECK_FALSE(cg::isPlainRgb8Png(encodePng(3, 1, 0, 8, {0, 128, 255})));
+    CHECK_FALSE(cg::isPlainRgb8Png(encodePng(1, 1, 6, 8, {255, 0, 51, 7})));
+    CHECK(cg::isPlainRgb8Png(encodePng(1, 1, 2, 8, {255, 0, 51})));
+    // A chunk that may change how it displays (here a gamma), and damaged or cut files.
+    std::vector<unsigned char> gamma(bytes.begin(), bytes.begin() + 33);
+    putChunk(gamma, "gAMA", {0, 0, 0xB1, 0x8F});
+    gamma.insert(gamma.end(), bytes.begin() + 33, bytes.end());
+    CHECK_FALSE(cg::isPlainRgb8Png(gamma));
+    CHECK_FALSE(cg::isPlainRgb8Png(std::vector<unsigned char>(bytes.begin(), bytes.end() - 12)));
+    CHECK_FALSE(cg::isPlainRgb8Png(std::vector<unsigned char>(bytes.begin(), bytes.begin() + 30)));
+    CHECK_FALSE(cg::isPlainRgb8Png({}));
+}
+
 TEST_CASE("image: PNG reads 16-bit, grey, grey+alpha and RGBA files", "[image][png]") {
     SECTION("16-bit RGB keeps its precision") {
         const std::vector<std::uint16_t> samples = {0, 1000, 65535, 32768, 12345, 54321};

@@ -193,6 +193,22 @@ TEST_CASE("image compare: the error map is linear magma of the image's size", "[
     CHECK(cg::readPng(path, 8, 8).at(0, 0).r == Approx(bw.errorMap.at(0, 0).r).margin(0.01));
 }
 
+TEST_CASE("image compare: errorMapBytes are the error map's sRGB bytes", "[image][compare]") {
+    const cg::Image reference = sceneImage(40, 30);
+    for (unsigned seed : {1u, 2u, 3u}) {
+        cg::Image test = cg::test::noiseImage(40, 30, seed);
+        for (size_t i = 0; i < test.pixels.size(); i += seed + 1) test.pixels[i] = reference.pixels[i];  // some FLIP 0
+        const cg::ImageComparison cmp = cg::compareImages(test, reference);
+        const cg::SrgbBytes bytes = cg::errorMapBytes(cmp);
+        CHECK(bytes.width == 40);
+        CHECK(bytes.height == 30);
+        CHECK(bytes.rgb == cg::toSrgbBytes(cmp.errorMap).rgb);
+    }
+    cg::ImageComparison broken = cg::compareImages(reference, reference);
+    broken.flip.pop_back();
+    CHECK_THROWS_AS(cg::errorMapBytes(broken), cg::Error);
+}
+
 TEST_CASE("image compare: a size mismatch and bad input throw", "[image][compare]") {
     try {
         cg::compareImages(cg::Image(64, 64), cg::Image(128, 128));

@@ -4,6 +4,7 @@
 
 #include <stb_image.h>
 #include <stb_image_write.h>
+#include <zlib.h>
 // No STB_IMAGE_IMPLEMENTATION / STB_IMAGE_WRITE_IMPLEMENTATION here: Debian's libstb
 // (pkg-config stb: libstb.so.0 from libstb0, or libstb.a) holds the compiled code.
 
@@ -83,6 +84,26 @@ namespace {
 
 std::string sizeText(int w, int h) { return std::to_string(w) + "x" + std::to_string(h); }
 
+// The PNG signature, PNG specification (ISO/IEC 15948:2003) section 5.2.
+constexpr std::array<unsigned char, 8> kPngSignature = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1A, '\n'};
+
+// CRC-32 as PNG uses it (specification section 5.5 and its Annex D): the reflected
+// polynomial 0xEDB88320, initial value and final xor 0xFFFFFFFF.
+std::uint32_t crc32(const unsigned char* data, size_t size) {
+    static const std::array<std::uint32_t, 256> table = [] {
+        std::array<std::uint32_t, 256> t{};
+        for (std::uint32_t n = 0; n < 256; ++n) {
+            std::uint32_t c = n;
+            for (int k = 0; k < 8; ++k) c = (c & 1u) ? 0xEDB88320u ^ (c >> 1) : c >> 1;
+            t[n] = c;
+        }
+        return t;
+    }();
+    std::uint32_t c = 0xFFFFFFFFu;
+    for (size_t i = 0; i < size; ++i) c = table[(c ^ data[i]) & 0xFFu] ^ (c >> 8);
+    return c ^ 0xFFFFFFFFu;
+}
+
 // One 8-bit sRGB sample: encode, clamp to [0, 1] (a PNG holds no HDR), round to
 // nearest, so that reading it back is off by at most half a step.
 unsigned char toByte(float linear) {
@@ -117,29 +138,21 @@ void writeToFile(void* context, void* data, int size) {
         target->error = errno ? errno : EIO;
 }
 
-}  // namespace
-
-void writePng(const Image& image, const std::string& path) {
-    if (image.width <= 0 || image.height <= 0 || image.empty()) {
-        fail(path, 0, "cannot write an empty image (" + sizeText(image.width, image.height) +
+void checkWritable(const std::string& path, int width, int height, size_t values, size_t perPixel) {
+    if (width <= 0 || height <= 0 || values == 0) {
+        fail(path, 0, "cannot write an empty image (" + sizeText(width, height) +
                           "); render or load something before saving it");
     }
-    const size_t count = static_cast<size_t>(image.width) * static_cast<size_t>(image.height);
-    if (image.pixels.size() != count) {
-        fail(path, 0, "cannot write: the image says it is " + sizeText(image.width, image.height) +
-                          " but holds " + std::to_string(image.pixels.size()) +
-                          " pixels; construct it with cg::Image(width, height)");
+    const size_t count = static_cast<size_t>(width) * static_cast<size_t>(height);
+    if (values != count * perPixel) {
+        fail(path, 0, "cannot write: the image says it is " + sizeText(width, height) + " but holds " +
+                          std::to_string(values / perPixel) + " pixels; construct it with cg::Image(width, height)");
     }
+}
 
-    std::vector<unsigned char> bytes(count * 3);
-    for (size_t i = 0; i < count; ++i) {
-        bytes[3 * i + 0] = toByte(image.pixels[i].r);
-        bytes[3 * i + 1] = toByte(image.pixels[i].g);
-        bytes[3 * i + 2] = toByte(image.pixels[i].b);
-    }
-
-    // We open the file ourselves (stbi_write_png would too, but would hide errno):
-    // the message can then say *why* it failed, e.g. a missing folder.
+// We open the file ourselves (stbi_write_png would too, but would hide errno): the
+// message can then say *why* it failed, e.g. a missing folder.
+File openForWriting(const std::string& path) {
     errno = 0;
     File file(std::fopen(path.c_str(), "wb"));
     if (!file) {
@@ -150,43 +163,168 @@ void writePng(const Image& image, const std::string& path) {
         fail(path, 0, "cannot write: " + why +
                           "; check that the folder exists and is writable, and that the path names a file");
     }
-    WriteTarget target{file.get(), 0};
-    const int ok = stbi_write_png_to_func(writeToFile, &target, image.width, image.height, 3,
-                                          bytes.data(), image.width * 3);
+    return file;
+}
+
+// Flushes and closes; on any failure removes the file (a half-written PNG would later
+// read as "truncated") and throws.
+void finishWriting(const std::string& path, File file, WriteTarget& target, bool encoded) {
     if (!target.error && std::fflush(file.get()) != 0) target.error = errno ? errno : EIO;
     if (std::fclose(file.release()) != 0 && !target.error) target.error = errno ? errno : EIO;
-    if (!ok || target.error) {
+    if (!encoded || target.error) {
         std::error_code ec;
-        std::filesystem::remove(path, ec);  // a half-written PNG would later read as "truncated"
-        fail(path, 0, std::string("cannot write: ") + (ok ? std::strerror(target.error) : "PNG encoding failed") +
+        std::filesystem::remove(path, ec);
+        fail(path, 0, std::string("cannot write: ") + (encoded ? std::strerror(target.error) : "PNG encoding failed") +
                           "; check the free disk space and the folder's permissions");
     }
+}
+
+}  // namespace
+
+SrgbBytes toSrgbBytes(const Image& image) {
+    SrgbBytes out{image.width, image.height, std::vector<unsigned char>(image.pixels.size() * 3)};
+    for (size_t i = 0; i < image.pixels.size(); ++i) {
+        out.rgb[3 * i + 0] = toByte(image.pixels[i].r);
+        out.rgb[3 * i + 1] = toByte(image.pixels[i].g);
+        out.rgb[3 * i + 2] = toByte(image.pixels[i].b);
+    }
+    return out;
+}
+
+Image fromSrgbBytes(const SrgbBytes& bytes) {
+    if (bytes.width < 0 || bytes.height < 0 ||
+        bytes.rgb.size() != 3 * static_cast<size_t>(bytes.width) * static_cast<size_t>(bytes.height)) {
+        throw Error("cg::fromSrgbBytes: " + std::to_string(bytes.rgb.size()) + " bytes are not 3 a pixel of " +
+                    sizeText(bytes.width, bytes.height));
+    }
+    Image image(bytes.width, bytes.height);
+    for (size_t i = 0; i < image.pixels.size(); ++i) {
+        image.pixels[i] = glm::vec3(fromByte(bytes.rgb[3 * i]), fromByte(bytes.rgb[3 * i + 1]), fromByte(bytes.rgb[3 * i + 2]));
+    }
+    return image;
+}
+
+void writePng(const Image& image, const std::string& path) {
+    checkWritable(path, image.width, image.height, image.pixels.size(), 1);
+    const SrgbBytes bytes = toSrgbBytes(image);
+    File file = openForWriting(path);
+    WriteTarget target{file.get(), 0};
+    const int ok = stbi_write_png_to_func(writeToFile, &target, image.width, image.height, 3, bytes.rgb.data(),
+                                          image.width * 3);
+    finishWriting(path, std::move(file), target, ok != 0);
+}
+
+namespace {
+
+void appendBigEndian32(std::vector<unsigned char>& out, std::uint32_t v) {
+    for (int shift = 24; shift >= 0; shift -= 8) out.push_back(static_cast<unsigned char>(v >> shift));
+}
+
+void appendChunk(std::vector<unsigned char>& out, const char* type, const unsigned char* data, size_t size) {
+    appendBigEndian32(out, static_cast<std::uint32_t>(size));
+    const size_t start = out.size();
+    out.insert(out.end(), type, type + 4);
+    out.insert(out.end(), data, data + size);
+    appendBigEndian32(out, crc32(out.data() + start, 4 + size));
+}
+
+// One row through PNG's filter `type` (specification section 9.2): 0 none, 1 sub,
+// 2 up, 3 average, 4 Paeth; `above` is the previous row unfiltered (zeros for the
+// first). Returns the sum of the output's absolute values read as signed bytes, the
+// specification's suggested heuristic for choosing a row's filter (stb's too). One loop
+// per filter, the first pixel apart: no branch per byte.
+long filterRow(int type, const unsigned char* row, const unsigned char* above, size_t length, unsigned char* out) {
+    constexpr size_t kBpp = 3;
+    auto paeth = [](int a, int b, int c) {
+        const int p = a + b - c, pa = std::abs(p - a), pb = std::abs(p - b), pc = std::abs(p - c);
+        return pa <= pb && pa <= pc ? a : pb <= pc ? b : c;
+    };
+    const size_t head = std::min(kBpp, length);
+    switch (type) {
+        case 0: std::memcpy(out, row, length); break;
+        case 1:
+            std::memcpy(out, row, head);
+            for (size_t i = kBpp; i < length; ++i) out[i] = static_cast<unsigned char>(row[i] - row[i - kBpp]);
+            break;
+        case 2:
+            for (size_t i = 0; i < length; ++i) out[i] = static_cast<unsigned char>(row[i] - above[i]);
+            break;
+        case 3:
+            for (size_t i = 0; i < head; ++i) out[i] = static_cast<unsigned char>(row[i] - (above[i] >> 1));
+            for (size_t i = kBpp; i < length; ++i) out[i] = static_cast<unsigned char>(row[i] - ((row[i - kBpp] + above[i]) >> 1));
+            break;
+        default:
+            for (size_t i = 0; i < head; ++i) out[i] = static_cast<unsigned char>(row[i] - above[i]);  // Paeth(0, b, 0) = b
+            for (size_t i = kBpp; i < length; ++i) {
+                out[i] = static_cast<unsigned char>(row[i] - paeth(row[i - kBpp], above[i], above[i - kBpp]));
+            }
+            break;
+    }
+    long cost = 0;
+    for (size_t i = 0; i < length; ++i) cost += std::abs(static_cast<int>(static_cast<signed char>(out[i])));
+    return cost;
+}
+
+}  // namespace
+
+void writePngFast(const SrgbBytes& image, const std::string& path) {
+    checkWritable(path, image.width, image.height, image.rgb.size(), 3);
+    // Each row with the filter whose output has the least sum of absolute values, read
+    // as signed bytes: the specification's suggested heuristic, and stb's.
+    const size_t length = 3 * static_cast<size_t>(image.width), height = static_cast<size_t>(image.height);
+    std::vector<unsigned char> filtered((length + 1) * height), candidate(5 * length);
+    const std::vector<unsigned char> zeros(length, 0);
+    for (size_t y = 0; y < height; ++y) {
+        const unsigned char* row = image.rgb.data() + y * length;
+        const unsigned char* above = y ? row - length : zeros.data();
+        int best = 0;
+        long bestCost = -1;
+        for (int type = 0; type < 5; ++type) {
+            const long cost = filterRow(type, row, above, length, candidate.data() + static_cast<size_t>(type) * length);
+            if (bestCost < 0 || cost < bestCost) {
+                bestCost = cost;
+                best = type;
+            }
+        }
+        unsigned char* line = filtered.data() + y * (length + 1);
+        line[0] = static_cast<unsigned char>(best);
+        std::memcpy(line + 1, candidate.data() + static_cast<size_t>(best) * length, length);
+    }
+    // Run-length deflate: matches at distance 1 only, which is what filtered renders
+    // mostly offer (flat backgrounds, smooth gradients), at a fraction of a full
+    // match search's time.
+    z_stream z{};
+    bool encoded = deflateInit2(&z, 6, Z_DEFLATED, 15, 9, Z_RLE) == Z_OK;
+    std::vector<unsigned char> idat(encoded ? deflateBound(&z, static_cast<uLong>(filtered.size())) : 0);
+    if (encoded) {
+        z.next_in = filtered.data();
+        z.avail_in = static_cast<uInt>(filtered.size());
+        z.next_out = idat.data();
+        z.avail_out = static_cast<uInt>(idat.size());
+        encoded = deflate(&z, Z_FINISH) == Z_STREAM_END;
+        idat.resize(z.total_out);
+        deflateEnd(&z);
+    }
+    std::vector<unsigned char> png(kPngSignature.begin(), kPngSignature.end());
+    if (encoded) {
+        std::vector<unsigned char> header;
+        appendBigEndian32(header, static_cast<std::uint32_t>(image.width));
+        appendBigEndian32(header, static_cast<std::uint32_t>(image.height));
+        header.insert(header.end(), {8, 2, 0, 0, 0});  // 8-bit RGB, deflate, adaptive filters, not interlaced
+        appendChunk(png, "IHDR", header.data(), header.size());
+        appendChunk(png, "IDAT", idat.data(), idat.size());
+        appendChunk(png, "IEND", nullptr, 0);
+    }
+    File file = openForWriting(path);
+    WriteTarget target{file.get(), 0};
+    if (encoded) writeToFile(&target, png.data(), static_cast<int>(png.size()));
+    finishWriting(path, std::move(file), target, encoded);
 }
 
 // ---------------------------------------------------------------------------------
 // Reading.
 
 namespace {
-
-// The PNG signature, PNG specification (ISO/IEC 15948:2003) section 5.2.
-constexpr std::array<unsigned char, 8> kPngSignature = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1A, '\n'};
-
-// CRC-32 as PNG uses it (specification section 5.5 and its Annex D): the reflected
-// polynomial 0xEDB88320, initial value and final xor 0xFFFFFFFF.
-std::uint32_t crc32(const unsigned char* data, size_t size) {
-    static const std::array<std::uint32_t, 256> table = [] {
-        std::array<std::uint32_t, 256> t{};
-        for (std::uint32_t n = 0; n < 256; ++n) {
-            std::uint32_t c = n;
-            for (int k = 0; k < 8; ++k) c = (c & 1u) ? 0xEDB88320u ^ (c >> 1) : c >> 1;
-            t[n] = c;
-        }
-        return t;
-    }();
-    std::uint32_t c = 0xFFFFFFFFu;
-    for (size_t i = 0; i < size; ++i) c = table[(c ^ data[i]) & 0xFFu] ^ (c >> 8);
-    return c ^ 0xFFFFFFFFu;
-}
 
 std::uint32_t readBigEndian32(const unsigned char* p) {
     return (std::uint32_t(p[0]) << 24) | (std::uint32_t(p[1]) << 16) | (std::uint32_t(p[2]) << 8) |
@@ -322,10 +460,8 @@ void checkPngStructure(const std::string& path, const std::vector<unsigned char>
     }
 }
 
-}  // namespace
-
-Image readPng(const std::string& path) {
-    const std::vector<unsigned char> bytes = readWholeFile(path);
+// The image of a PNG file's bytes, read from `path` (named in the messages).
+Image decodePng(const std::string& path, const std::vector<unsigned char>& bytes) {
     if (bytes.empty())
         fail(path, 0, "not a PNG file: it is empty (0 bytes), probably an interrupted write; regenerate it");
 
@@ -384,6 +520,57 @@ Image readPng(const std::string& path) {
         }
     }
     return image;
+}
+
+}  // namespace
+
+Image readPng(const std::string& path) { return decodePng(path, readWholeFile(path)); }
+
+Image readPng(const std::string& path, std::vector<unsigned char>& fileBytes) {
+    fileBytes = readWholeFile(path);
+    return decodePng(path, fileBytes);
+}
+
+void writePngFile(const std::vector<unsigned char>& fileBytes, const std::string& path) {
+    File file = openForWriting(path);
+    WriteTarget target{file.get(), 0};
+    writeToFile(&target, const_cast<unsigned char*>(fileBytes.data()), static_cast<int>(fileBytes.size()));
+    finishWriting(path, std::move(file), target, fileBytes.size() <= static_cast<size_t>(INT32_MAX));
+}
+
+bool isPlainRgb8Png(const std::vector<unsigned char>& b) {
+    // Every byte survives fromByte and then toByte: else writePng would change pixels.
+    static const bool bytesRoundTrip = [] {
+        for (int v = 0; v < 256; ++v) {
+            if (toByte(fromByte(static_cast<unsigned char>(v))) != v) return false;
+        }
+        return true;
+    }();
+    if (!bytesRoundTrip || b.size() < kPngSignature.size() + 25 ||
+        !std::equal(kPngSignature.begin(), kPngSignature.end(), b.begin())) {
+        return false;
+    }
+    size_t pos = kPngSignature.size();
+    bool first = true;
+    while (b.size() - pos >= 12) {
+        const std::uint32_t length = readBigEndian32(&b[pos]);
+        const std::string type(reinterpret_cast<const char*>(&b[pos + 4]), 4);
+        if (length > b.size() - pos - 12) return false;
+        if (first) {
+            // 8-bit truecolour (colour type 2), deflate, adaptive filtering.
+            if (type != "IHDR" || length != 13 || b[pos + 16] != 8 || b[pos + 17] != 2 || b[pos + 18] != 0 ||
+                b[pos + 19] != 0) {
+                return false;
+            }
+            first = false;
+        } else if (type == "IEND") {
+            return true;
+        } else if (type != "IDAT") {
+            return false;
+        }
+        pos += 12 + static_cast<size_t>(length);
+    }
+    return false;
 }
 
 Image quantizeLikePng(const Image& image) {

@@ -512,6 +512,9 @@ const std::array<glm::vec3, 256>& magmaLinear() {
     return table;
 }
 
+// The magma entry of a FLIP value, as the FLIP tool indexes it: round(255 * FLIP).
+size_t magmaIndex(float v) { return v > 0.0f ? static_cast<size_t>(std::min(255, static_cast<int>(std::lround(v * 255.0f)))) : 0; }
+
 std::string sizeText(int w, int h) { return std::to_string(w) + "x" + std::to_string(h); }
 
 void checkImage(const Image& image, const char* role) {
@@ -588,12 +591,24 @@ ImageComparison compareImages(const Image& test, const Image& reference, const C
     // Error map: FLIP through magma, indexed as the FLIP tool does (round(255 * FLIP)).
     const auto& magma = magmaLinear();
     result.errorMap = Image(w, h);
-    for (size_t i = 0; i < n; ++i) {
-        const float v = result.flip[i];
-        const int index = v > 0.0f ? std::min(255, static_cast<int>(std::lround(v * 255.0f))) : 0;
-        result.errorMap.pixels[i] = magma[static_cast<size_t>(index)];
-    }
+    for (size_t i = 0; i < n; ++i) result.errorMap.pixels[i] = magma[magmaIndex(result.flip[i])];
     return result;
+}
+
+SrgbBytes errorMapBytes(const ImageComparison& comparison) {
+    static const std::vector<unsigned char> colours = [] {
+        Image strip(256, 1);
+        std::copy(magmaLinear().begin(), magmaLinear().end(), strip.pixels.begin());
+        return toSrgbBytes(strip).rgb;
+    }();
+    const Image& map = comparison.errorMap;
+    if (comparison.flip.size() != map.pixels.size()) {
+        throw Error("errorMapBytes: the comparison holds " + std::to_string(comparison.flip.size()) +
+                    " FLIP values for an error map of " + sizeText(map.width, map.height));
+    }
+    SrgbBytes out{map.width, map.height, std::vector<unsigned char>(3 * comparison.flip.size())};
+    for (size_t i = 0; i < comparison.flip.size(); ++i) std::memcpy(&out.rgb[3 * i], &colours[3 * magmaIndex(comparison.flip[i])], 3);
+    return out;
 }
 
 }  // namespace cg

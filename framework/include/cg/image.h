@@ -38,6 +38,36 @@ void writePng(const Image& image, const std::string& path);
 // what a render is compared as, against a reference stored as PNG.
 Image quantizeLikePng(const Image& image);
 
+// An image as an 8-bit RGB PNG holds it: sRGB bytes, 3 a pixel, row-major. Encoding
+// once and keeping the bytes spares the 2.4 powers of each later use (the grader writes,
+// compares and explains the same render).
+struct SrgbBytes {
+    int width = 0;
+    int height = 0;
+    std::vector<unsigned char> rgb;
+};
+// writePng's bytes of the image, and readPng's image of such bytes:
+// fromSrgbBytes(toSrgbBytes(image)) is quantizeLikePng(image), exactly.
+SrgbBytes toSrgbBytes(const Image& image);
+Image fromSrgbBytes(const SrgbBytes& bytes);
+
+// A PNG of the bytes that decodes to exactly what writePng's would, encoded about five
+// times faster and mostly smaller (zlib's run-length deflate instead of stb's): for
+// files that are only looked at, such as the grader's report images. References stay
+// with writePng: their exact bytes are hashed (grader/references/*.suspects.json).
+// Throws cg::Error naming the path, as writePng does.
+void writePngFast(const SrgbBytes& image, const std::string& path);
+
+// Reads as readPng does, and also hands back the file's bytes.
+Image readPng(const std::string& path, std::vector<unsigned char>& fileBytes);
+// Writes a PNG file's bytes as they are; throws cg::Error naming the path, as writePng.
+void writePngFile(const std::vector<unsigned char>& fileBytes, const std::string& path);
+
+// Whether writePng of readPng's image of this file would hold the file's very pixels:
+// an 8-bit RGB PNG with no chunk that changes how it displays (only IHDR, IDAT, IEND).
+// Then a copy of the file stands in for re-encoding it.
+bool isPlainRgb8Png(const std::vector<unsigned char>& fileBytes);
+
 // Reads an 8- or 16-bit PNG (grey, grey+alpha, RGB or RGBA; alpha is dropped) and
 // decodes sRGB to linear. Throws cg::Error naming the path and the reason for a
 // missing, unreadable, truncated or non-PNG file.

@@ -29,4 +29,8 @@ struct ImageComparison {
 ImageComparison compareImages(const Image& test, const Image& reference,
                               const CompareOptions& options = {});
 
+// toSrgbBytes(comparison.errorMap), from the 256 colours' bytes instead of three 2.4
+// powers a pixel.
+SrgbBytes errorMapBytes(const ImageComparison& comparison);
+
 }  // namespace cg

@@ -116,8 +116,9 @@ void gradeImage(const RubricTest& test, const GradeOptions& options, TestResult&
         return;
     }
     Image reference;
+    std::vector<unsigned char> referenceFile;  // copied into the report as read
     try {
-        reference = readPng(test.reference);
+        reference = readPng(test.reference, referenceFile);
     } catch (const Error& e) {
         result.status = Status::Error;
         result.summary = e.what();
@@ -157,17 +158,26 @@ void gradeImage(const RubricTest& test, const GradeOptions& options, TestResult&
         return;
     }
     // Compared as stored: the render through the same 8-bit sRGB encoding as the
-    // reference, so that an exact match scores exactly 0.
-    const ImageComparison cmp = compareImages(quantizeLikePng(render), reference);
+    // reference, so that an exact match scores exactly 0. Encoded once: the bytes make
+    // the report's PNG, their image is compared and explained.
+    const SrgbBytes renderBytes = toSrgbBytes(render);
+    const Image stored = fromSrgbBytes(renderBytes);
+    const ImageComparison cmp = compareImages(stored, reference);
     const fs::path images = fs::path(options.reportDir) / "images";
     fs::create_directories(images);
     const std::string base = safeFileName(test.id);
     result.renderImage = "images/" + base + ".png";
     result.referenceImage = "images/" + base + ".reference.png";
     result.errorImage = "images/" + base + ".error.png";
-    writePng(render, (fs::path(options.reportDir) / result.renderImage).string());
-    writePng(reference, (fs::path(options.reportDir) / result.referenceImage).string());
-    writePng(cmp.errorMap, (fs::path(options.reportDir) / result.errorImage).string());
+    // The report's images only show: the faster encoding, decoded the same.
+    writePngFast(renderBytes, (fs::path(options.reportDir) / result.renderImage).string());
+    const std::string referenceCopy = (fs::path(options.reportDir) / result.referenceImage).string();
+    if (isPlainRgb8Png(referenceFile)) {
+        writePngFile(referenceFile, referenceCopy);
+    } else {
+        writePngFast(toSrgbBytes(reference), referenceCopy);
+    }
+    writePngFast(errorMapBytes(cmp), (fs::path(options.reportDir) / result.errorImage).string());
     result.metrics = {{"flip_mean", cmp.flipMean}, {"flip_max", cmp.flipMax}, {"rmse", cmp.rmse},
                       {"psnr", std::isfinite(cmp.psnr) ? cmp.psnr : 999.0},
                       {"flip_mean_tolerance", test.tolerance.flipMean}, {"rmse_tolerance", test.tolerance.rmse},
@@ -181,7 +191,7 @@ void gradeImage(const RubricTest& test, const GradeOptions& options, TestResult&
     if (!pass) {
         result.details = "compare " + result.renderImage + " with " + result.referenceImage + "; " +
                          result.errorImage + " shows where they differ (bright = more)\n";
-        explainDifference(test, quantizeLikePng(render), reference, result);
+        explainDifference(test, stored, reference, result);
     }
     markNotImplemented(run.response, test, result);
 }

@@ -10,10 +10,12 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <filesystem>
 #include <limits>
 #include <random>
 #include <string>
+#include <utility>
 
 namespace {
 
@@ -191,6 +193,80 @@ TEST_CASE("image compare: the error map is linear magma of the image's size", "[
     const std::string path = (dir / "errormap.png").string();
     cg::writePng(bw.errorMap, path);
     CHECK(cg::readPng(path, 8, 8).at(0, 0).r == Approx(bw.errorMap.at(0, 0).r).margin(0.01));
+}
+
+namespace {
+
+// Seeded image pairs for FLIP's regression values: a small LCG, not <random>'s
+// distributions, so that the images are the same everywhere.
+struct Lcg {
+    std::uint64_t state;
+    float next() {  // [0, 1)
+        state = state * 6364136223846793005ull + 1442695040888963407ull;
+        return static_cast<float>(state >> 40) / 16777216.0f;
+    }
+};
+
+std::uint64_t fnv1a(const void* data, size_t size, std::uint64_t hash = 1469598103934665603ull) {
+    const auto* p = static_cast<const unsigned char*>(data);
+    for (size_t i = 0; i < size; ++i) hash = (hash ^ p[i]) * 1099511628211ull;
+    return hash;
+}
+
+// Pair k: 0 noise against noise, 1 a smooth image against itself changed in a third of
+// its pixels, 2 the same against itself, 3 unquantized values (above 1, negative, NaN).
+std::pair<cg::Image, cg::Image> flipPair(int k) {
+    Lcg rng{static_cast<std::uint64_t>(k) + 1};
+    const int w = 61, h = 37;
+    cg::Image a(w, h), b(w, h);
+    for (int y = 0; y < h; ++y) {
+        for (int x = 0; x < w; ++x) {
+            glm::vec3 smooth(x / float(w), y / float(h), 0.5f + 0.5f * std::sin(0.2f * float(x + y)));
+            glm::vec3 noise(rng.next(), rng.next(), rng.next());
+            a.at(x, y) = k == 0 ? noise : smooth;
+            glm::vec3 other = k == 0 ? glm::vec3(rng.next(), rng.next(), rng.next()) : smooth;
+            if (k == 1 && rng.next() < 0.33f) other *= 0.8f + 0.4f * rng.next();
+            if (k == 3) other = 3.0f * noise - glm::vec3(1.0f);
+            b.at(x, y) = other;
+        }
+    }
+    if (k == 3) b.at(3, 4) = glm::vec3(std::numeric_limits<float>::quiet_NaN(), 2.0f, -1.0f);
+    if (k == 3) return {a, b};
+    return {cg::quantizeLikePng(a), cg::quantizeLikePng(b)};
+}
+
+}  // namespace
+
+TEST_CASE("image compare: the shortcuts give the values FLIP gave before them, bit for bit", "[image][compare][flip]") {
+    // Made by compareImages before its exact shortcuts (the RMSE's table of the 256
+    // stored values, equal pixels skipped, no pow of a zero base), at commit 339bff6:
+    // the hash of the five numbers, every FLIP value and the error map's floats.
+    const std::pair<int, std::uint64_t> before[] = {
+        {0, 0x422aad1b3c225490ull},  // FLIP mean 0.40017509164340631, RMSE 0.32841418387457527
+        {1, 0x472c61a548ef8559ull},  // FLIP mean 0.056578805020444614, RMSE 0.020364800075073373
+        {2, 0x4439edaf378ae126ull},  // FLIP mean 0, RMSE 0
+        {3, 0x7a023186ed133372ull},  // FLIP mean 0.80087974198793066, RMSE 0.5205146192204666
+    };
+    for (const auto& [k, hash] : before) {
+        INFO("pair " << k);
+        const auto [a, b] = flipPair(k);
+        const cg::ImageComparison c = cg::compareImages(a, b);
+        double v[5] = {c.flipMean, c.flipMax, c.rmse, c.maxAbs, c.psnr};
+        std::uint64_t h = fnv1a(v, sizeof v);
+        h = fnv1a(c.flip.data(), c.flip.size() * sizeof(float), h);
+        h = fnv1a(c.errorMap.pixels.data(), c.errorMap.pixels.size() * sizeof(glm::vec3), h);
+        CHECK(h == hash);
+        // The RMSE as its definition computes it, every value encoded.
+        double squares = 0.0;
+        for (size_t i = 0; i < a.pixels.size(); ++i) {
+            for (int ch = 0; ch < 3; ++ch) {
+                const double d = static_cast<double>(cg::srgbEncode(std::min(a.pixels[i][ch], 1.0f))) -
+                                 static_cast<double>(cg::srgbEncode(std::min(b.pixels[i][ch], 1.0f)));
+                squares += d * d;
+            }
+        }
+        CHECK(c.rmse == std::sqrt(squares / (3.0 * static_cast<double>(a.pixels.size()))));
+    }
 }
 
 TEST_CASE("image compare: errorMapBytes are the error map's sRGB bytes", "[image][compare]") {

@@ -399,14 +399,19 @@ void perceiveRow(const float* const* filtered, const Filters& f, int w, Perceive
 
 float flipValue(const Perceived& t, const Perceived& r, size_t i, float cmax) {
     const float distance = hyab(glm::vec3(t.l[i], t.a[i], t.b[i]), glm::vec3(r.l[i], r.a[i], r.b[i]));
-    const float colour = remapColourDifference(std::pow(distance, kQc), cmax);
+    // distance >= 0, and pow(+0, 0.7) is +0.
+    const float colour = remapColourDifference(distance == 0.0f ? 0.0f : std::pow(distance, kQc), cmax);
     const float featureDifference = std::max(std::abs(t.edges[i] - r.edges[i]), std::abs(t.points[i] - r.points[i]));
     // A detector's response is at most sqrt(2) long, hence the scale;
     // the exponent qf = 1/2 is a square root.
     static_assert(kQf == 0.5f, "the feature exponent is taken as a square root");
     const float feature = std::sqrt(featureDifference / std::sqrt(2.0f));
     // Features raise the colour difference: an exponent below 1 brings it towards 1.
-    return std::pow(colour, 1.0f - feature);
+    // pow(+0, y) is +0 for every y > 0 (C11 F.10.4.4): where the colours agree, as in
+    // most of a close render, the power is not taken.
+    const float exponent = 1.0f - feature;
+    if (colour == 0.0f && exponent > 0.0f) return 0.0f;
+    return std::pow(colour, exponent);
 }
 
 // --- The error map's colours -----------------------------------------------------
@@ -512,6 +517,47 @@ const std::array<glm::vec3, 256>& magmaLinear() {
     return table;
 }
 
+// srgbEncode(min(v, 1)), RMSE's encoding of a value as a PNG stores it. The values an
+// 8-bit PNG decodes to (every pixel of a reference and of a quantized render) are 256
+// floats, looked up here by their bits instead of each taking a 2.4 power; any other
+// value is computed. The same function of the same float either way.
+class StoredEncoding {
+public:
+    StoredEncoding() {
+        keys_.fill(0);
+        for (int b = 0; b < 256; ++b) {
+            const float v = srgbDecode(static_cast<float>(b) / 255.0f);  // readPng's decoding of byte b
+            std::uint32_t bits = 0;
+            std::memcpy(&bits, &v, sizeof bits);
+            size_t slot = slotOf(bits);
+            while (used_[slot] && keys_[slot] != bits) slot = (slot + 1) % kSlots;
+            used_[slot] = true;
+            keys_[slot] = bits;
+            values_[slot] = srgbEncode(std::min(v, 1.0f));
+        }
+    }
+    float operator()(float v) const {
+        std::uint32_t bits = 0;
+        std::memcpy(&bits, &v, sizeof bits);
+        for (size_t slot = slotOf(bits); used_[slot]; slot = (slot + 1) % kSlots) {
+            if (keys_[slot] == bits) return values_[slot];
+        }
+        return srgbEncode(std::min(v, 1.0f));
+    }
+
+private:
+    static constexpr size_t kSlots = 1024;  // a quarter full: most lookups take one probe
+    static size_t slotOf(std::uint32_t bits) { return static_cast<size_t>((bits * 2654435761u) >> 22); }
+    std::array<std::uint32_t, kSlots> keys_{};
+    std::array<float, kSlots> values_{};
+    std::array<bool, kSlots> used_{};
+};
+
+const StoredEncoding& storedEncoding() {
+    static const StoredEncoding table;
+    return table;
+}
+
 // The magma entry of a FLIP value, as the FLIP tool indexes it: round(255 * FLIP).
 size_t magmaIndex(float v) { return v > 0.0f ? static_cast<size_t>(std::min(255, static_cast<int>(std::lround(v * 255.0f)))) : 0; }
 
@@ -549,12 +595,14 @@ ImageComparison compareImages(const Image& test, const Image& reference, const C
     // RMSE, PSNR and the largest difference, on what a PNG would store: the sRGB
     // encoding of values clamped to [0, 1].
     {
+        const StoredEncoding& encode = storedEncoding();
         double squares = 0.0, maxAbs = 0.0;
         for (size_t i = 0; i < n; ++i) {
             for (int c = 0; c < 3; ++c) {
-                const float t = srgbEncode(std::min(test.pixels[i][c], 1.0f));
-                const float r = srgbEncode(std::min(reference.pixels[i][c], 1.0f));
-                const double d = static_cast<double>(t) - static_cast<double>(r);
+                const float tv = test.pixels[i][c], rv = reference.pixels[i][c];
+                // The same bits encode the same (NaN included): a difference of 0.
+                if (std::memcmp(&tv, &rv, sizeof tv) == 0) continue;
+                const double d = static_cast<double>(encode(tv)) - static_cast<double>(encode(rv));
                 squares += d * d;
                 maxAbs = std::max(maxAbs, std::abs(d));
             }

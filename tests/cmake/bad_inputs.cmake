@@ -113,6 +113,8 @@ set(_fuzz_needs_scene error json_util material_presets mesh_obj mesh_procedural 
     environment_light gonioreflectometer height_field parallel)
 set(_fuzz_needs_brdf error brdf_table)
 set(_fuzz_needs_png error image third_party)
+# image.cpp writes the report's PNGs with zlib (writePngFast).
+set(_fuzz_libs_png -lz)
 
 set(_fuzz_binaries "")
 foreach(_target obj scene png brdf)
@@ -124,7 +126,7 @@ foreach(_target obj scene png brdf)
   set(_binary "${CMAKE_BINARY_DIR}/bin/fuzz_${_target}")
   add_custom_command(
     OUTPUT "${_binary}"
-    COMMAND "${CG_CLANGXX}" -fsanitize=fuzzer ${_sanitize} ${_objects} -o "${_binary}"
+    COMMAND "${CG_CLANGXX}" -fsanitize=fuzzer ${_sanitize} ${_objects} ${_fuzz_libs_${_target}} -o "${_binary}"
     DEPENDS ${_objects}
     COMMENT "Linking fuzzer bin/fuzz_${_target}"
     VERBATIM)

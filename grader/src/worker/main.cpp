@@ -82,7 +82,16 @@ bool isStackOverflow(int signal, const siginfo_t* info, const void* context) {
     return fault + kReach >= sp && fault <= sp + kReach;
 }
 
+// Set by the first fatal signal's handler. The software rasterizer's threads run student
+// code side by side, and two of them may crash at once: the second waits here for the
+// first to write its marker and end the process (with SA_RESETHAND the second would end
+// it at once, and the test would lose the stage it crashed in, now and then).
+volatile std::sig_atomic_t gHandling = 0;
+
 void onFatalSignal(int signal, siginfo_t* info, void* context) {
+    if (__atomic_exchange_n(&gHandling, 1, __ATOMIC_SEQ_CST)) {
+        for (;;) pause();
+    }
     char line[256];
     char* p = line;
     for (const char* s = cg::grader::kCrashMarker; *s; ++s) *p++ = *s;
@@ -114,7 +123,7 @@ void installHandlers() {
     sigaltstack(&ss, nullptr);
     struct sigaction action{};
     action.sa_sigaction = onFatalSignal;
-    action.sa_flags = SA_ONSTACK | SA_RESETHAND | SA_SIGINFO;
+    action.sa_flags = SA_ONSTACK | SA_SIGINFO;
     sigemptyset(&action.sa_mask);
     for (int s : {SIGSEGV, SIGBUS, SIGFPE, SIGILL, SIGABRT, SIGTERM, SIGXCPU, SIGXFSZ, SIGTRAP}) {
         sigaction(s, &action, nullptr);

@@ -71,8 +71,13 @@ struct WorkerPool::Worker {
     std::set<std::string> affinities;  // what the tests it ran compiled
 
     ~Worker() {
+        // An idle worker at the grading's end: the socket closed, it ends by itself (and
+        // each process of the sandbox reaps the next, so that the CPU time of all of them
+        // reaches cg-grade's own rusage, as the benches and the class script measure it);
+        // killed if it has not within a second.
+        closeFd(child.input);
         int status = 0;
-        end(status, 0.0);
+        end(status, 1.0);
     }
     // Reaped, with everything in it (its PID namespace goes with it): after `grace`
     // seconds for it to end by itself (a worker that is dying reports how), killed.

@@ -32,7 +32,11 @@
 #include <optional>
 #include <cerrno>
 #include <fcntl.h>
+#include <sys/ipc.h>
+#include <sys/msg.h>
 #include <sys/prctl.h>
+#include <sys/sem.h>
+#include <sys/shm.h>
 #include <sys/resource.h>
 #include <sys/socket.h>
 #include <sys/wait.h>
@@ -515,14 +519,46 @@ void useTestPipes(const int fds[2]) {
 // test started (it may have left its process group), killed and reaped, so that nothing
 // of one test lives on into the next. Only as the namespace's second process, which the
 // sandbox makes the worker (sandbox.h): anywhere else kill(-1) reaches other processes.
+// ... and every System V IPC object of the worker's IPC namespace (which the sandbox makes
+// with the PID namespace) removed, so that a test's shared memory, semaphores and message
+// queues do not reach the next test, as with an IPC namespace per test. The *_STAT_ANY
+// commands list objects whatever their permissions (a test may make one with mode 0).
+void removeIpcObjects() {
+    shm_info shmInfo{};
+    const int shmLast = shmctl(0, SHM_INFO, reinterpret_cast<shmid_ds*>(&shmInfo));
+    for (int i = 0; i <= shmLast; ++i) {
+        shmid_ds ds{};
+        int id = shmctl(i, SHM_STAT_ANY, &ds);
+        if (id < 0 && errno == EINVAL) id = shmctl(i, SHM_STAT, &ds);  // before Linux 4.17
+        if (id >= 0) shmctl(id, IPC_RMID, nullptr);
+    }
+    seminfo semInfo{};
+    const int semLast = semctl(0, 0, SEM_INFO, &semInfo);
+    for (int i = 0; i <= semLast; ++i) {
+        semid_ds ds{};
+        int id = semctl(i, 0, SEM_STAT_ANY, &ds);
+        if (id < 0 && errno == EINVAL) id = semctl(i, 0, SEM_STAT, &ds);
+        if (id >= 0) semctl(id, 0, IPC_RMID);
+    }
+    msginfo msgInfo{};
+    const int msgLast = msgctl(0, MSG_INFO, reinterpret_cast<msqid_ds*>(&msgInfo));
+    for (int i = 0; i <= msgLast; ++i) {
+        msqid_ds ds{};
+        int id = msgctl(i, MSG_STAT_ANY, &ds);
+        if (id < 0 && errno == EINVAL) id = msgctl(i, MSG_STAT, &ds);
+        if (id >= 0) msgctl(id, IPC_RMID, nullptr);
+    }
+}
+
 void sweepNamespace() {
     if (getpid() != 2) return;
     for (;;) {
         kill(-1, SIGKILL);
         const pid_t reaped = waitpid(-1, nullptr, WNOHANG);
-        if (reaped < 0 && errno == ECHILD) return;
+        if (reaped < 0 && errno == ECHILD) break;
         if (reaped == 0) usleep(200);
     }
+    removeIpcObjects();
 }
 
 // --serve: one test after another, until cg-grade closes the socket.

@@ -11,7 +11,8 @@
 //     lands on that test alone.
 //   - cpp: the worker never loads student code; it forks a child per test, which loads
 //     the module and runs it. After the child ends, whatever it left in the worker's PID
-//     namespace is killed before the next test. The child's exit status comes back on
+//     namespace is killed, and every System V IPC object in its IPC namespace removed,
+//     before the next test. The child's exit status comes back on
 //     the socket from the worker, which the child cannot reach (it is not dumpable).
 //   - gl: the worker runs the GLSL tests itself, on one context, with each program
 //     compiled once; it loads no module, so no student C++ runs there, only shaders,

@@ -407,6 +407,57 @@ void StartedChild::releaseExecPage() {
     execAt = nullptr;
 }
 
+void readOutputPipe(int& fd, const ChildSpec& spec, ChildResult& r) {
+    bool cut = false;  // output keeps its start; outputBytes says how much more there was
+    drainPipe(fd, r.output, spec.maxOutputBytes, false, cut, &r.outputBytes);
+}
+
+void readResultPipe(int& fd, const ChildSpec& spec, ChildResult& r) {
+    drainPipe(fd, r.result, spec.maxResultBytes, true, r.resultTruncated, nullptr);
+}
+
+void drainToEnd(int& outFd, int& resultFd, const ChildSpec& spec, ChildResult& r) {
+    const auto deadline = Clock::now() + std::chrono::milliseconds(500);
+    while ((outFd >= 0 || resultFd >= 0) && Clock::now() < deadline) {
+        pollfd fds[2];
+        int count = 0;
+        if (outFd >= 0) fds[count++] = {outFd, POLLIN, 0};
+        if (resultFd >= 0) fds[count++] = {resultFd, POLLIN, 0};
+        poll(fds, static_cast<nfds_t>(count), 20);
+        readOutputPipe(outFd, spec, r);
+        readResultPipe(resultFd, spec, r);
+    }
+}
+
+void setOutcome(ChildResult& r, LimitWatch::Stop stop, int status) {
+    if (stop == LimitWatch::Stop::Cpu) {
+        r.outcome = ChildResult::Outcome::CpuLimit;
+    } else if (stop == LimitWatch::Stop::Wall) {
+        r.outcome = ChildResult::Outcome::TimedOut;
+    } else if (WIFSIGNALED(status)) {
+        r.outcome = ChildResult::Outcome::Signaled;
+        r.signal = WTERMSIG(status);
+    } else {
+        r.outcome = ChildResult::Outcome::Exited;
+        r.exitCode = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+    }
+}
+
+double cpuSeconds(const struct rusage& usage) {
+    return static_cast<double>(usage.ru_utime.tv_sec + usage.ru_stime.tv_sec) +
+           static_cast<double>(usage.ru_utime.tv_usec + usage.ru_stime.tv_usec) * 1e-6;
+}
+
+bool writeAll(int fd, const char* data, size_t size) {
+    for (size_t done = 0; done < size;) {
+        const ssize_t n = write(fd, data + done, size - done);
+        if (n < 0 && errno == EINTR) continue;
+        if (n <= 0) return false;
+        done += static_cast<size_t>(n);
+    }
+    return true;
+}
+
 ChildResult runChild(const ChildSpec& spec) {
     ChildResult r;
     r.timing.started = clockSeconds(CLOCK_MONOTONIC);
@@ -443,14 +494,6 @@ ChildResult runChild(const ChildSpec& spec) {
     bool exited = false;
     struct rusage usage {};
     int status = 0;
-    bool outputCut = false;
-    auto drain = [&](int& fd, bool isResult) {
-        if (isResult) {
-            drainPipe(fd, r.result, spec.maxResultBytes, true, r.resultTruncated, nullptr);
-        } else {
-            drainPipe(fd, r.output, spec.maxOutputBytes, false, outputCut, &r.outputBytes);
-        }
-    };
     // Until the child exits: feed its stdin, collect its output and its result. A
     // grandchild that keeps the pipes open does not keep the parent waiting: once the
     // child has exited, its whole process group is killed.
@@ -473,9 +516,9 @@ ChildResult runChild(const ChildSpec& spec) {
                     inFd = -1;
                 }
             } else if (fds[i].fd == outFd) {
-                drain(outFd, false);
+                readOutputPipe(outFd, spec, r);
             } else if (fds[i].fd == resultFd) {
-                drain(resultFd, true);
+                readResultPipe(resultFd, spec, r);
             }
         }
         if (wait4(pid, &status, WNOHANG, &usage) == pid) exited = true;
@@ -487,20 +530,9 @@ ChildResult runChild(const ChildSpec& spec) {
     if (!exited) wait4(pid, &status, 0, &usage);
     if (spec.sandbox) spec.sandbox->removeProcessGroup(processGroup);
     // What the child and the descendants it waited for used, in all.
-    const double reaped = static_cast<double>(usage.ru_utime.tv_sec + usage.ru_stime.tv_sec) +
-                          static_cast<double>(usage.ru_utime.tv_usec + usage.ru_stime.tv_usec) * 1e-6;
-    r.cpuSeconds = std::max(r.cpuSeconds, reaped);
+    r.cpuSeconds = std::max(r.cpuSeconds, cpuSeconds(usage));
     // What is still in the pipes (their writers are dead now, or soon).
-    const auto drainDeadline = Clock::now() + std::chrono::milliseconds(500);
-    while ((outFd >= 0 || resultFd >= 0) && Clock::now() < drainDeadline) {
-        pollfd fds[2];
-        int count = 0;
-        if (outFd >= 0) fds[count++] = {outFd, POLLIN, 0};
-        if (resultFd >= 0) fds[count++] = {resultFd, POLLIN, 0};
-        poll(fds, static_cast<nfds_t>(count), 20);
-        drain(outFd, false);
-        drain(resultFd, true);
-    }
+    drainToEnd(outFd, resultFd, spec, r);
     for (int fd : {inFd, outFd, resultFd}) {
         if (fd >= 0) close(fd);
     }
@@ -518,17 +550,7 @@ ChildResult runChild(const ChildSpec& spec) {
     }
     r.seconds = std::chrono::duration<double>(Clock::now() - start).count();
     recordTiming();
-    if (watch.stop() == LimitWatch::Stop::Cpu) {
-        r.outcome = ChildResult::Outcome::CpuLimit;
-    } else if (watch.stop() == LimitWatch::Stop::Wall) {
-        r.outcome = ChildResult::Outcome::TimedOut;
-    } else if (WIFSIGNALED(status)) {
-        r.outcome = ChildResult::Outcome::Signaled;
-        r.signal = WTERMSIG(status);
-    } else {
-        r.outcome = ChildResult::Outcome::Exited;
-        r.exitCode = WEXITSTATUS(status);
-    }
+    setOutcome(r, watch.stop(), status);
     return r;
 }
 

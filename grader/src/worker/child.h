@@ -4,6 +4,7 @@
 // only cost its own test.
 #include <chrono>
 #include <string>
+#include <sys/resource.h>
 #include <sys/types.h>
 #include <time.h>
 #include <vector>
@@ -134,6 +135,21 @@ private:
 // async-signal-safe, so a child may read it between fork and exec.
 double clockSeconds(clockid_t clock);
 void setNonBlocking(int fd);  // -1: nothing
+// What a child's output pipe (stdout and stderr) and result pipe (fd 3) hold now, read
+// into r within spec's caps (drainPipe's rules).
+void readOutputPipe(int& fd, const ChildSpec& spec, ChildResult& r);
+void readResultPipe(int& fd, const ChildSpec& spec, ChildResult& r);
+// ... and then until both are closed, once their writers are gone (at most 500 ms).
+void drainToEnd(int& outFd, int& resultFd, const ChildSpec& spec, ChildResult& r);
+// r.outcome (and its signal or exit code): the limit that stopped the child, else how
+// its wait status says it ended.
+void setOutcome(ChildResult& r, LimitWatch::Stop stop, int status);
+// User plus system seconds of a rusage.
+double cpuSeconds(const struct rusage& usage);
+// All of `size` bytes written to fd (a blocking one), again after EINTR; false if it
+// could not.
+bool writeAll(int fd, const char* data, size_t size);
+
 // Reads what a non-blocking pipe holds now into `into`, at most `cap` bytes kept
 // (`whole`: a read that would pass the cap is dropped whole, as for a result, which is
 // then unusable; else the start is kept, as for output); `truncated` when anything was

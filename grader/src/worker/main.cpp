@@ -47,6 +47,7 @@
 namespace {
 
 using cg::grader::clockSeconds;
+using cg::grader::cpuSeconds;
 using cg::grader::kResultFd;
 
 // Where the worker is, for the signal handlers (read in a handler: plain atomics).
@@ -157,12 +158,7 @@ void respond(const nlohmann::json& answer, const std::string& payload = "") {
                                             compile.cpuSeconds - gCompileAtStart.cpuSeconds,
                                             compile.programs - gCompileAtStart.programs}}};
     const std::string bytes = cg::grader::encodeResponse(header, payload);
-    size_t done = 0;
-    while (done < bytes.size()) {
-        const ssize_t n = write(kResultFd, bytes.data() + done, bytes.size() - done);
-        if (n <= 0) break;
-        done += static_cast<size_t>(n);
-    }
+    cg::grader::writeAll(kResultFd, bytes.data(), bytes.size());
 }
 
 // The CG_TODOs reached, C++ and GLSL in one list (a GLSL hit's function is empty).
@@ -419,11 +415,6 @@ void beginTest() {
     gCompileAtStart = cg::gl::compileTimeSoFar();
 }
 
-double cpuSeconds(const rusage& usage) {
-    return static_cast<double>(usage.ru_utime.tv_sec + usage.ru_stime.tv_sec) +
-           static_cast<double>(usage.ru_utime.tv_usec + usage.ru_stime.tv_usec) * 1e-6;
-}
-
 double selfCpuSeconds() {
     rusage usage{};
     getrusage(RUSAGE_SELF, &usage);
@@ -496,12 +487,7 @@ bool receive(int socket, std::string& input, int fds[2], double& backstop) {
 
 void reply(int socket, const nlohmann::json& answer) {
     const std::string line = answer.dump() + "\n";
-    for (size_t done = 0; done < line.size();) {
-        const ssize_t n = write(socket, line.data() + done, line.size() - done);
-        if (n < 0 && errno == EINTR) continue;
-        if (n <= 0) return;
-        done += static_cast<size_t>(n);
-    }
+    cg::grader::writeAll(socket, line.data(), line.size());
 }
 
 // The test's own pipes as stdout, stderr and fd 3 (a forked test's, or the GL worker's

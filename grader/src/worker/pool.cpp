@@ -210,9 +210,6 @@ ChildResult WorkerPool::run(const std::string& kind, const ChildSpec& spec, cons
     bool answered = false, died = false;
     int status = 0;
     char buffer[4096];
-    bool outputCut = false;
-    auto readOutput = [&](int& fd) { drainPipe(fd, r.output, spec.maxOutputBytes, false, outputCut, &r.outputBytes); };
-    auto readResult = [&] { drainPipe(resultFd, r.result, spec.maxResultBytes, true, r.resultTruncated, nullptr); };
     while (usable && !answered && !died && watch.check(r.cpuSeconds)) {
         pollfd fds[4];
         int count = 0;
@@ -239,11 +236,11 @@ ChildResult WorkerPool::run(const std::string& kind, const ChildSpec& spec, cons
                     }
                 }
             } else if (fds[i].fd == outFd) {
-                readOutput(outFd);
+                readOutputPipe(outFd, spec, r);
             } else if (fds[i].fd == resultFd) {
-                readResult();
+                readResultPipe(resultFd, spec, r);
             } else if (fds[i].fd == serverOut) {
-                readOutput(serverOut);
+                readOutputPipe(serverOut, spec, r);
             }
         }
         if (waitpid(pid, &status, WNOHANG) == pid) {
@@ -269,45 +266,32 @@ ChildResult WorkerPool::run(const std::string& kind, const ChildSpec& spec, cons
         // Stopped at a limit: killed now. Gone by itself: a moment to end as it ends
         // (the sandbox's waiter mirrors how the worker ended), then killed.
         worker->reap(status, watch.stop() == LimitWatch::Stop::None && (died || !usable) ? 2.0 : 0.0);
-        readOutput(serverOut);  // e.g. the sandbox's own message, at a failed start
+        readOutputPipe(serverOut, spec, r);  // e.g. the sandbox's own message, at a failed start
         worker->end(status, 0.0);
     }
     // What is still in the pipes: their writers are gone (the test, and in the GL
     // worker the test's copies, closed before the answer).
-    const auto drainDeadline = Clock::now() + std::chrono::milliseconds(500);
-    while ((outFd >= 0 || resultFd >= 0) && Clock::now() < drainDeadline) {
-        pollfd fds[2];
-        int count = 0;
-        if (outFd >= 0) fds[count++] = {outFd, POLLIN, 0};
-        if (resultFd >= 0) fds[count++] = {resultFd, POLLIN, 0};
-        poll(fds, static_cast<nfds_t>(count), 20);
-        readOutput(outFd);
-        readResult();
-    }
+    drainToEnd(outFd, resultFd, spec, r);
     closeFd(outFd);
     closeFd(resultFd);
     r.seconds = std::chrono::duration<double>(Clock::now() - start).count();
     if (answered) r.cpuSeconds = std::max(r.cpuSeconds, answer.value("cpu", 0.0));
-    if (watch.stop() == LimitWatch::Stop::Cpu) {
-        r.outcome = ChildResult::Outcome::CpuLimit;
-    } else if (watch.stop() == LimitWatch::Stop::Wall) {
-        r.outcome = ChildResult::Outcome::TimedOut;
-    } else if (!r.spawnError.empty()) {
+    if (watch.stop() == LimitWatch::Stop::None && !r.spawnError.empty()) {
         r.outcome = ChildResult::Outcome::SpawnFailed;
-    } else if (answered && answer.contains("signal")) {
-        r.outcome = ChildResult::Outcome::Signaled;
-        r.signal = answer.value("signal", 0);
-    } else if (answered) {
-        r.outcome = ChildResult::Outcome::Exited;
-        r.exitCode = answer.value("exit", 0);
-    } else if (WIFSIGNALED(status)) {
-        // The worker itself ended (a crash of the GL worker, a test that killed the cpp
-        // worker, a sandbox that could not be set up): as a worker of its own would.
-        r.outcome = ChildResult::Outcome::Signaled;
-        r.signal = WTERMSIG(status);
+    } else if (watch.stop() == LimitWatch::Stop::None && answered) {
+        // The test's own end, as the worker saw it.
+        if (answer.contains("signal")) {
+            r.outcome = ChildResult::Outcome::Signaled;
+            r.signal = answer.value("signal", 0);
+        } else {
+            r.outcome = ChildResult::Outcome::Exited;
+            r.exitCode = answer.value("exit", 0);
+        }
     } else {
-        r.outcome = ChildResult::Outcome::Exited;
-        r.exitCode = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+        // A limit; or the worker itself ended (a crash of the GL worker, a test that
+        // killed the cpp worker, a sandbox that could not be set up): as a worker of its
+        // own would.
+        setOutcome(r, watch.stop(), status);
     }
     r.timing.exec = worker->fresh ? worker->child.execTime() : 0.0;
     worker->fresh = false;
